@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(rota VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-deprecated-declarations)
+
+option(ROTA_BUILD_TESTS "Build the test suite" ON)
+option(ROTA_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+
+# UMFPACK (SuiteSparse) factors the section solver's saddle-point system.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+
+configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/core/version.hpp @ONLY)
+
+# One library holds all the physics and I/O; the program and the tests link it.
+file(GLOB_RECURSE ROTA_LIB_SOURCES CONFIGURE_DEPENDS src/rota/*.cpp)
+add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
+target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(rota_lib PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
+                      ${UMFPACK_LIBRARY})
+target_compile_definitions(rota_lib PUBLIC ROTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB ROTA_APP_SOURCES CONFIGURE_DEPENDS apps/rota/*.cpp)
+add_executable(rota ${ROTA_APP_SOURCES})
+target_link_libraries(rota PRIVATE rota_lib CLI11::CLI11)
+
+if(ROTA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE ROTA_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(rota_tests ${ROTA_TEST_SOURCES})
+  target_link_libraries(rota_tests PRIVATE rota_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(rota_tests PRIVATE
+    ROTA_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+    ROTA_EXAMPLES="${CMAKE_SOURCE_DIR}/examples"
+    ROTA_EXE="$<TARGET_FILE:rota>")
+  add_dependencies(rota_tests rota)
+  include(GoogleTest)
+  gtest_discover_tests(rota_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(ROTA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB ROTA_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  foreach(src ${ROTA_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE rota_lib benchmark::benchmark)
+  endforeach()
+endif()

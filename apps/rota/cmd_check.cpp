@@ -1,0 +1,25 @@
+// `rota schema` and `rota check`: the reference of the case file, and one file validated.
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "cmd_common.hpp"
+#include "rota/io/case_file.hpp"
+#include "rota/io/resolved_case.hpp"
+#include "rota/io/schema.hpp"
+
+namespace rota::app {
+
+int run_schema() {
+  std::cout << io::schema_markdown();
+  return 0;
+}
+
+int run_check(const std::string& case_file) {
+  const io::Case c = io::load_case(case_file);
+  std::cout << io::resolved_case_json(c).dump(2) << "\n";
+  spdlog::info("{}: valid ({} materials, {} sections)", case_file, c.materials.size(), c.sections.size());
+  return 0;
+}
+
+}  // namespace rota::app

@@ -1,0 +1,121 @@
+// `rota section`: the cross-section analysis of the sections of a case file.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "cmd_common.hpp"
+#include "rota/core/version.hpp"
+#include "rota/io/case_file.hpp"
+#include "rota/io/plots.hpp"
+#include "rota/io/section_output.hpp"
+#include "rota/section/section_mesh.hpp"
+#include "rota/section/section_solver.hpp"
+
+namespace rota::app {
+namespace {
+
+using section::kComponentNames;
+
+const char* type_name(const section::SectionSpec& s) {
+  static const char* names[] = {"box", "rectangle", "tube", "contour", "mesh"};
+  return names[s.geometry.index()];
+}
+
+template <typename M>
+void print_matrix(const M& m, const std::vector<std::string>& labels) {
+  std::cout << fmt::format("{:>12}", "");
+  for (const auto& l : labels) std::cout << fmt::format(" {:>13}", l);
+  std::cout << "\n";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    std::cout << fmt::format("{:>12}", labels[i]);
+    for (Eigen::Index j = 0; j < m.cols(); ++j) std::cout << fmt::format(" {:>13.6e}", m(i, j));
+    std::cout << "\n";
+  }
+}
+
+void print_section(const section::SectionSpec& spec, const section::SectionMesh& mesh,
+                   const section::SectionResult& r, const std::string& units) {
+  const io::UnitLabels u = io::unit_labels(units);
+  std::cout << fmt::format("Section {} ({}: {} nodes, {} elements of order {})\n", spec.name,
+                           type_name(spec), mesh.nodes.size(), mesh.elements.size(),
+                           mesh.nodes_per_element() == 8 ? 2 : 1);
+  std::cout << fmt::format("Units {}: force {}, length {}, mass {}. Reference point: section origin.\n",
+                           units, u.force, u.length, u.mass);
+  std::cout << "\n6x6 Timoshenko stiffness [strains: gamma11 gamma12 gamma13 kappa1 kappa2 kappa3]\n";
+  print_matrix(r.stiffness, std::vector<std::string>(kComponentNames.begin(), kComponentNames.end()));
+  std::cout << "\n4x4 classical stiffness\n";
+  print_matrix(r.stiffness_4x4, {"extension", "torsion", "bending_x2", "bending_x3"});
+  auto pt = [](const Eigen::Vector2d& p) { return fmt::format("[{:.6g}, {:.6g}]", p.x(), p.y()); };
+  std::cout << fmt::format("\nshear centre        {} {}\n", pt(r.shear_center), u.length);
+  std::cout << fmt::format("tension centre      {} {}\n", pt(r.tension_center), u.length);
+  std::cout << fmt::format("mass centre         {} {}\n", pt(r.mass_center), u.length);
+  std::cout << fmt::format("mass per length     {:.6g} {} per {}\n", r.mass_per_length, u.mass, u.length);
+  std::cout << fmt::format("area                {:.6g} {}^2\n", r.area, u.length);
+  std::cout << fmt::format("principal axis      {:.6g} deg (from x2 toward x3)\n\n", r.principal_axis_deg);
+}
+
+}  // namespace
+
+int run_section(const SectionOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string text = read_file(o.case_file);
+  const io::Case c = io::load_case(o.case_file);
+
+  std::vector<section::SectionSpec> selected;
+  if (!o.section.empty()) {
+    const section::SectionSpec* s = c.find_section(o.section);
+    if (!s) {
+      std::string names;
+      for (const auto& x : c.sections) names += (names.empty() ? "" : ", ") + x.name;
+      throw InputError({o.case_file, 0, 0},
+                       fmt::format("no section named `{}`; the case has: {}", o.section, names));
+    }
+    selected.push_back(*s);
+  } else {
+    selected = c.sections;
+  }
+  if (o.order) {
+    for (auto& s : selected) {
+      if (std::holds_alternative<section::MeshSpec>(s.geometry)) {
+        if (s.mesh.order != *o.order) spdlog::warn("section {}: --order ignored, a user mesh keeps its elements", s.name);
+      } else {
+        s.mesh.order = *o.order;
+      }
+    }
+  }
+  const std::filesystem::path dir = o.out_dir;
+  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+
+  io::Json sections = io::Json::object();
+  for (std::size_t i = 0; i < selected.size(); ++i) {
+    const section::SectionSpec& spec = selected[i];
+    if (selected.size() > 1) spdlog::info("section {}/{}: {}", i + 1, selected.size(), spec.name);
+    const section::SectionMesh mesh = section::build_section_mesh(spec, c.materials);
+    const section::SectionResult r = section::analyze_section(mesh);
+    sections[spec.name] = io::section_result_json(mesh, r, c.units);
+    if (!o.json) print_section(spec, mesh, r, c.units);
+    if (!o.out_dir.empty()) {
+      io::write_section_csvs(dir, spec.name, mesh, r);
+      if (o.plots) io::draw_section_plots(dir, spec.name);
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const io::Json doc = {{"rota_version", kVersion},
+                        {"command", "section"},
+                        {"case", o.case_file},
+                        {"input_sha256", sha256_hex(text)},
+                        {"units", c.units},
+                        {"wall_time_s", wall},
+                        {"sections", sections}};
+  if (!o.out_dir.empty()) {
+    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    spdlog::info("results written to {}", dir.string());
+  }
+  if (o.json) std::cout << doc.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace rota::app

@@ -1,0 +1,76 @@
+// The `rota` program: subcommands over the ROTA library. Exit codes (docs/user-guide.md):
+// 0 success, 2 bad input or usage, 3 a solver did not converge, 1 anything else.
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cmd_common.hpp"
+#include "rota/core/error.hpp"
+#include "rota/core/version.hpp"
+
+namespace {
+
+int code(rota::ExitCode c) { return static_cast<int>(c); }
+
+int run(int argc, char** argv) {
+  CLI::App app{"ROTA: composite helicopter rotor blade analysis"};
+  app.set_version_flag("--version", std::string("rota ") + rota::kVersion);
+  app.require_subcommand(1);
+
+  app.add_subcommand("schema", "print the case-file reference (Markdown)");
+
+  std::string check_file;
+  CLI::App* check = app.add_subcommand("check", "validate a case file and print it fully resolved");
+  check->add_option("CASE", check_file, "case file (YAML)")->required();
+
+  rota::app::SectionOptions so;
+  int order = 0;
+  CLI::App* sec = app.add_subcommand("section", "cross-section analysis: stiffness, centres, mass");
+  sec->add_option("CASE", so.case_file, "case file (YAML)")->required();
+  sec->add_option("--section", so.section, "analyze only this section");
+  sec->add_flag("--json", so.json, "print the result as one JSON document on stdout");
+  sec->add_option("-o,--output", so.out_dir, "write result.json, CSV tables and plots into this directory");
+  bool no_plots = false;
+  sec->add_flag("--no-plots", no_plots, "with -o: do not draw the PNG plots");
+  CLI::Option* order_opt = sec->add_option("--order", order, "element order of generated meshes (1 or 2)")
+                               ->check(CLI::IsMember({1, 2}));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // prints help, version or the usage error
+    return rc == 0 ? 0 : code(rota::ExitCode::bad_input);
+  }
+
+  if (app.got_subcommand("schema")) return rota::app::run_schema();
+  if (app.got_subcommand("check")) return rota::app::run_check(check_file);
+  so.plots = !no_plots;
+  if (*order_opt) so.order = order;
+  return rota::app::run_section(so);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Logs go to stderr so that stdout carries only results (tables or the JSON document).
+  auto logger = spdlog::stderr_logger_mt("rota");
+  logger->set_pattern("%l: %v");
+  spdlog::set_default_logger(logger);
+  try {
+    return run(argc, argv);
+  } catch (const rota::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return code(rota::ExitCode::bad_input);
+  } catch (const rota::ConvergenceError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return code(rota::ExitCode::not_converged);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return code(rota::ExitCode::other);
+  } catch (...) {
+    std::cerr << "error: unknown internal error\n";
+    return code(rota::ExitCode::other);
+  }
+}

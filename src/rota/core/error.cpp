@@ -1,0 +1,17 @@
+#include "rota/core/error.hpp"
+
+namespace rota {
+
+std::string SourceLocation::str() const {
+  std::string s = file.empty() ? std::string("<input>") : file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+InputError::InputError(SourceLocation where, const std::string& message)
+    : std::runtime_error(where.str() + ": " + message), where_(std::move(where)), message_(message) {}
+
+}  // namespace rota

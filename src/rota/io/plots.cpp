@@ -1,0 +1,57 @@
+// Drawing the section plots with the Python tool, without letting it disturb the run.
+#include "rota/io/plots.hpp"
+
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <vector>
+
+extern char** environ;
+
+namespace rota::io {
+
+std::filesystem::path tools_dir() {
+  if (const char* env = std::getenv("ROTA_TOOLS_DIR"); env && *env) return env;
+  return std::filesystem::path(ROTA_SOURCE_DIR) / "tools";
+}
+
+bool draw_section_plots(const std::filesystem::path& dir, const std::string& name) {
+  const std::string python = "/usr/bin/python3";
+  const std::filesystem::path script = tools_dir() / "plot_section.py";
+  std::error_code ec;
+  if (!std::filesystem::exists(python, ec)) {
+    spdlog::warn("plots skipped: {} not found", python);
+    return false;
+  }
+  if (!std::filesystem::exists(script, ec)) {
+    spdlog::warn("plots skipped: {} not found (set ROTA_TOOLS_DIR)", script.string());
+    return false;
+  }
+  // The tool's own output goes to stderr: stdout may carry the JSON result.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  std::vector<std::string> args = {python, script.string(), dir.string(), name};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    spdlog::warn("plots skipped: cannot start {}", python);
+    return false;
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    spdlog::warn("plots of section {} failed ({} exited abnormally); results are written", name,
+                 script.filename().string());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rota::io

@@ -1,0 +1,635 @@
+// The declaration of the case-file schema and its Markdown reference page.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "rota/io/schema.hpp"
+
+namespace rota::io {
+namespace {
+
+using T = FieldType;
+using C = Constraint;
+
+Field req(std::string key, T type, C constraint, std::string description) {
+  Field f;
+  f.key = std::move(key);
+  f.type = type;
+  f.required = true;
+  f.constraint = constraint;
+  f.description = std::move(description);
+  return f;
+}
+Field opt(std::string key, T type, Json value, C constraint, std::string description) {
+  Field f = req(std::move(key), type, constraint, std::move(description));
+  f.required = false;
+  f.default_value = std::move(value);
+  return f;
+}
+// An optional field whose default follows from other fields.
+Field derived(std::string key, T type, std::string note, C constraint, std::string description) {
+  Field f = req(std::move(key), type, constraint, std::move(description));
+  f.required = false;
+  f.default_note = std::move(note);
+  return f;
+}
+Field one_of(Field f, std::vector<std::string> choices) {
+  f.constraint = C::one_of;
+  f.choices = std::move(choices);
+  return f;
+}
+Field items(Field f, T item, std::string kind, C item_constraint = C::none) {
+  f.item = item;
+  f.item_kind = std::move(kind);
+  f.item_constraint = item_constraint;
+  return f;
+}
+
+const char* kPlyList = "ply";
+
+std::vector<ObjectSchema> build() {
+  std::vector<ObjectSchema> s;
+  s.push_back({"case", "The whole case file (the root map).",
+               {one_of(req("rota", T::integer, C::none, "schema version of the case file"), {"1"}),
+                one_of(req("units", T::string, C::none,
+                           "SI: N, m, s, kg. US: lb, in, s, mass in lb s^2/in. Numbers are used as "
+                           "given (no conversion); outputs are labelled with these units"),
+                       {"SI", "US"}),
+                opt("title", T::string, "", C::none, "free text describing the case"),
+                items(req("materials", T::map, C::non_empty, "named materials"), T::map,
+                      "isotropic material or orthotropic material"),
+                items(req("sections", T::map, C::non_empty,
+                          "named cross sections; names are used in output file names "
+                          "(letters, digits, `_`, `-`, `.`)"),
+                      T::map, "section (box, rectangle, tube, contour or mesh)")},
+               ""});
+  s.push_back({"isotropic material", "A material with key `E` is isotropic.",
+               {req("E", T::number, C::positive, "Young's modulus [F/L^2]"),
+                derived("nu", T::number, "from E and G: E/(2G) - 1", C::poisson,
+                        "Poisson ratio (-1 < nu < 0.5)"),
+                derived("G", T::number, "from E and nu: E/(2(1+nu))", C::positive,
+                        "shear modulus [F/L^2]"),
+                opt("rho", T::number, 0.0, C::non_negative, "density [M/L^3]")},
+               "Give `nu` or `G`, not both."});
+  s.push_back(
+      {"orthotropic material",
+       "A material with key `E1` is orthotropic; 1 is the fibre direction, 2 transverse in the ply "
+       "plane, 3 the ply normal. nu_ij = -eps_j/eps_i under a stress sigma_i.",
+       {req("E1", T::number, C::positive, "modulus along the fibre [F/L^2]"),
+        req("E2", T::number, C::positive, "transverse modulus in the ply plane [F/L^2]"),
+        derived("E3", T::number, "= E2", C::positive, "modulus through the thickness [F/L^2]"),
+        req("G12", T::number, C::positive, "in-plane shear modulus [F/L^2]"),
+        derived("G13", T::number, "= G12", C::positive, "transverse shear modulus 13 [F/L^2]"),
+        derived("G23", T::number, "= E2/(2(1+nu23))", C::positive,
+                "transverse shear modulus 23 [F/L^2]"),
+        req("nu12", T::number, C::none, "major in-plane Poisson ratio"),
+        derived("nu13", T::number, "= nu12", C::none, "Poisson ratio 13"),
+        derived("nu23", T::number, "= E2/(2 G23) - 1", C::none, "Poisson ratio 23"),
+        opt("rho", T::number, 0.0, C::non_negative, "density [M/L^3]")},
+       "Give at least one of `G23` and `nu23`; the missing one follows from transverse isotropy "
+       "G23 = E2/(2(1+nu23)). The stiffness must be positive definite (for example |nu12| < "
+       "sqrt(E1/E2))."});
+  s.push_back({"ply", "One ply of a laminated wall.",
+               {req("material", T::string, C::non_empty, "name of a material"),
+                req("thickness", T::number, C::positive, "ply thickness [L]"),
+                opt("angle", T::number, 0.0, C::none,
+                    "fibre angle [deg] in the wall plane, from the beam axis x1 toward the contour "
+                    "direction s (s counter-clockwise seen from the blade tip)"),
+                opt("repeat", T::integer, 1, C::at_least_one,
+                    "number of identical consecutive plies this entry stands for")},
+               "Lists of plies run from the outer surface inward (box, tube), from the left face to "
+               "the right face (web), from the right-hand side of the direction of travel (contour)."});
+  s.push_back({"mesh density", "Optional key `mesh` of every section.",
+               {one_of(opt("order", T::integer, 2, C::none,
+                           "element order: 1 for 4-node, 2 for 8-node quadrilaterals"),
+                       {"1", "2"}),
+                opt("elements_per_ply", T::integer, 1, C::at_least_one,
+                    "elements through the thickness of each ply (at most 20)"),
+                opt("element_size", T::number, 0.0, C::non_negative,
+                    "target element length along the walls, or of the rectangle's elements [L]; "
+                    "0: automatic (twice the wall thickness; rectangle: shorter side / 10)"),
+                opt("divisions", T::integer, 0, C::non_negative,
+                    "rectangle: elements per side, overriding element_size (at most 1000); 0: automatic")},
+               "For `type: mesh` the elements are used as given: only `order` may be given and it "
+               "must match the elements' node count. To keep meshes solvable, `element_size` must "
+               "be at least 1/2000 of the section's largest dimension."});
+
+  auto common = [](std::string type) {
+    return std::vector<Field>{
+        one_of(req("type", T::string, C::none, "section type"), {std::move(type)}),
+        items(opt("mesh", T::map, Json::object(), C::none, "mesh density; every key has a default"), T::map,
+              "mesh density")};
+  };
+  auto with = [](std::vector<Field> a, std::vector<Field> b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  s.push_back({"box section",
+               "Thin-walled rectangular box centred at the origin, outer dimensions, optional "
+               "vertical webs (multi-cell box).",
+               with(common("box"),
+                    {req("width", T::number, C::positive, "outer width along x2 (chordwise) [L]"),
+                     req("height", T::number, C::positive, "outer height along x3 (flapwise) [L]"),
+                     items(req("walls", T::map, C::none, "the wall layups"), T::map, "box walls"),
+                     items(opt("webs", T::list, Json::array(), C::none, "vertical webs"), T::map,
+                           "web")}),
+               "Top + bottom walls must be thinner than the height, left + right thinner than the "
+               "width; webs must lie inside the inner box and must not overlap."});
+  s.push_back({"box walls", "Layups of the four walls of a box, each a list of plies.",
+               {items(derived("all", T::list, "none", C::non_empty, "layup of all four walls"),
+                      T::map, kPlyList),
+                items(derived("top", T::list, "= all", C::non_empty, "layup of the top wall"),
+                      T::map, kPlyList),
+                items(derived("bottom", T::list, "= all", C::non_empty, "layup of the bottom wall"),
+                      T::map, kPlyList),
+                items(derived("left", T::list, "= all", C::non_empty, "layup of the left wall"),
+                      T::map, kPlyList),
+                items(derived("right", T::list, "= all", C::non_empty, "layup of the right wall"),
+                      T::map, kPlyList)},
+               "Either `all` alone, or all four of `top`, `bottom`, `left`, `right`."});
+  s.push_back({"web", "A vertical web of a box, from the inner top to the inner bottom wall.",
+               {req("x2", T::number, C::none, "position of the web mid-plane [L]"),
+                items(req("plies", T::list, C::non_empty, "web layup"), T::map, kPlyList)},
+               ""});
+  s.push_back({"rectangle section", "Solid rectangle of one material centred at the origin.",
+               with(common("rectangle"),
+                    {req("width", T::number, C::positive, "width along x2 [L]"),
+                     req("height", T::number, C::positive, "height along x3 [L]"),
+                     req("material", T::string, C::non_empty, "name of a material"),
+                     opt("angle", T::number, 0.0, C::none,
+                         "fibre angle [deg], rotating the fibre from x1 toward x2")}),
+               ""});
+  s.push_back({"tube section", "Circular tube centred at the origin.",
+               with(common("tube"),
+                    {req("outer_radius", T::number, C::positive, "outer radius [L]"),
+                     items(req("plies", T::list, C::non_empty, "layup, outer surface inward"),
+                           T::map, kPlyList)}),
+               "The plies must be thinner in total than the outer radius."});
+  s.push_back({"contour section",
+               "A wall given by its mid-line: line and arc segments joined end to end, each with "
+               "its ply stack centred on the mid-line.",
+               with(common("contour"),
+                    {opt("closed", T::boolean, false, C::none,
+                         "true when the last segment ends where the first starts"),
+                     items(req("segments", T::list, C::non_empty, "the segments, in order"), T::map,
+                           "contour segment")}),
+               "Each segment must start where the previous one ends; a closed contour must end "
+               "where it starts."});
+  s.push_back({"contour segment", "One segment of a contour: exactly one of `line` or `arc`.",
+               {items(derived("line", T::map, "none", C::none, "a straight segment"), T::map, "line"),
+                items(derived("arc", T::map, "none", C::none, "a circular arc"), T::map, "arc"),
+                items(req("plies", T::list, C::non_empty, "layup, from the right-hand side of the "
+                                                          "direction of travel"),
+                      T::map, kPlyList)},
+               ""});
+  s.push_back({"line", "A straight contour segment.",
+               {req("from", T::vec2, C::none, "start point [x2, x3] [L]"),
+                req("to", T::vec2, C::none, "end point [x2, x3] [L]")},
+               "The two points must differ."});
+  s.push_back({"arc", "A circular-arc contour segment, run from `from_deg` to `to_deg`.",
+               {req("center", T::vec2, C::none, "centre [x2, x3] [L]"),
+                req("radius", T::number, C::positive, "radius of the mid-line [L]"),
+                req("from_deg", T::number, C::none, "start angle [deg] from x2 toward x3"),
+                req("to_deg", T::number, C::none, "end angle [deg] from x2 toward x3")},
+               "The sweep to_deg - from_deg must be non-zero and at most 360 degrees in size; half "
+               "the ply stack must be thinner than the radius."});
+  s.push_back({"mesh section", "A user-given finite-element mesh.",
+               with(common("mesh"),
+                    {items(req("nodes", T::list, C::non_empty,
+                               "node coordinates [[x2, x3], ...] [L]; node ids count from 1"),
+                           T::vec2, ""),
+                     items(req("elements", T::list, C::non_empty, "the elements"), T::map,
+                           "mesh element")}),
+               ""});
+  s.push_back({"mesh element", "One quadrilateral of a user mesh.",
+               {items(one_of(req("nodes", T::list, C::none,
+                                 "node ids (from 1): corners counter-clockwise, then for 8 nodes "
+                                 "the mid-sides of edges 1-2, 2-3, 3-4, 4-1"),
+                             {"4", "8"}),
+                      T::integer, "", C::at_least_one),
+                req("material", T::string, C::non_empty, "name of a material"),
+                opt("angle", T::number, 0.0, C::none,
+                    "fibre angle [deg], rotating the fibre from x1 toward x2")},
+               "All elements of a mesh have the same number of nodes."});
+  return s;
+}
+
+std::string type_name(const Field& f) {
+  auto base = [](T t) -> std::string {
+    switch (t) {
+      case T::number: return "number";
+      case T::integer: return "integer";
+      case T::string: return "string";
+      case T::boolean: return "bool";
+      case T::list: return "list";
+      case T::map: return "map";
+      case T::vec2: return "[x2, x3]";
+    }
+    return "?";
+  };
+  if (f.type == T::list) {
+    if (!f.item_kind.empty()) return "list of " + f.item_kind;
+    return "list of " + base(f.item);
+  }
+  if (f.type == T::map && !f.item_kind.empty()) {
+    return f.key == "materials" || f.key == "sections" ? "map of name: " + f.item_kind
+                                                       : f.item_kind;
+  }
+  return base(f.type);
+}
+
+std::string constraint_text(const Field& f) {
+  auto one = [&](C c) -> std::string {
+    switch (c) {
+      case C::none: return "";
+      case C::positive: return "> 0";
+      case C::non_negative: return ">= 0";
+      case C::at_least_one: return ">= 1";
+      case C::poisson: return "-1 < value < 0.5";
+      case C::non_empty: return "not empty";
+      case C::one_of: {
+        std::string s = f.type == T::list ? "item count: " : "";
+        for (std::size_t i = 0; i < f.choices.size(); ++i) {
+          s += (i ? " or " : "") + (f.type == T::string ? "`" + f.choices[i] + "`" : f.choices[i]);
+        }
+        return s;
+      }
+    }
+    return "";
+  };
+  std::string s = one(f.constraint);
+  if (f.item_constraint != C::none) s += (s.empty() ? "" : "; ") + std::string("each ") + one(f.item_constraint);
+  return s;
+}
+
+std::string default_text(const Field& f) {
+  if (f.required) return "**required**";
+  if (!f.default_note.empty()) return f.default_note;
+  if (f.default_value.is_string()) return "`\"" + f.default_value.get<std::string>() + "\"`";
+  return "`" + f.default_value.dump() + "`";
+}
+
+}  // namespace
+
+const Field* ObjectSchema::find(std::string_view key) const {
+  for (const Field& f : fields) {
+    if (f.key == key) return &f;
+  }
+  return nullptr;
+}
+
+const std::vector<ObjectSchema>& schemas() {
+  static const std::vector<ObjectSchema> all = build();
+  return all;
+}
+
+const ObjectSchema& schema(std::string_view kind) {
+  for (const ObjectSchema& s : schemas()) {
+    if (s.kind == kind) return s;
+  }
+  throw std::logic_error(fmt::format("schema: no object kind '{}'", kind));
+}
+
+std::string schema_markdown() {
+  std::string md =
+      "# Case-file reference\n\n"
+      "Generated by `rota schema` from the schema declared in `src/rota/io/schema.cpp`; do not "
+      "edit by hand (`make docs-ref` regenerates it). See docs/user-guide.md for an overview and "
+      "a full example.\n\n"
+      "Units: the numbers are used as given, in the system named by `units`. [F] force (N or lb), "
+      "[L] length (m or in), [M] mass (kg or lb s^2/in), angles in degrees. Every number must be "
+      "finite. A key not listed for an object is an error. List items are numbered from 1 in "
+      "error messages.\n\n";
+  for (const ObjectSchema& s : schemas()) {
+    md += fmt::format("## {}\n\n{}\n\n", s.kind, s.description);
+    md += "| key | type | default | constraint | description |\n|---|---|---|---|---|\n";
+    for (const Field& f : s.fields) {
+      md += fmt::format("| `{}` | {} | {} | {} | {} |\n", f.key, type_name(f), default_text(f),
+                        constraint_text(f), f.description);
+    }
+    md += "\n";
+    if (!s.rules.empty()) md += s.rules + "\n\n";
+  }
+  return md;
+}
+
+}  // namespace rota::io
+
+// ---- Reading a YAML map through its schema -------------------------------------------------
+
+namespace rota::io {
+namespace {
+
+// Plain scalars have the non-specific tag "?", quoted ones "!": a quoted "5" is a string.
+bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+
+bool yaml_special_float(const std::string& s) {
+  static const char* forms[] = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf",
+                                "-.Inf", "-.INF", ".nan", ".NaN", ".NAN"};
+  for (const char* f : forms) {
+    if (s == f) return true;
+  }
+  return false;
+}
+
+// A decimal number in YAML's plain form: [-+] digits [. digits] [e [-+] digits].
+bool decimal_syntax(const std::string& s, bool integer_only) {
+  std::size_t i = 0, n = s.size();
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+  if (integer_only) return digits > 0 && i == n;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t exp_digits = 0;
+    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++exp_digits;
+    if (exp_digits == 0) return false;
+  }
+  return i == n;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diag + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+[[noreturn]] void fail_at(const YAML::Node& node, const std::string& file, const std::string& path,
+                          const std::string& message) {
+  throw InputError(location(node, file), path.empty() ? message : path + ": " + message);
+}
+
+std::string choices_text(const std::vector<std::string>& c) {
+  std::string s;
+  for (std::size_t i = 0; i < c.size(); ++i) s += (i ? (i + 1 == c.size() ? " or " : ", ") : "") + c[i];
+  return s;
+}
+
+// Parses and checks one scalar of a number, integer, string or bool field (or list item).
+void check_scalar(T type, C constraint, const std::vector<std::string>& choices,
+                  const YAML::Node& v, const std::string& path, const std::string& file) {
+  auto fail = [&](const std::string& m) { fail_at(v, file, path, m); };
+  const std::string what = type == T::number ? "a number" : type == T::integer ? "an integer"
+                         : type == T::string ? "a string" : "true or false";
+  if (!v.IsScalar()) fail("must be " + what + ", got " + describe_node(v));
+  const std::string& s = v.Scalar();
+  if (type == T::string) {
+    if (constraint == C::non_empty && s.empty()) fail("must be a non-empty string");
+  } else if (type == T::boolean) {
+    if (quoted(v) || (s != "true" && s != "false")) fail("must be true or false, got " + describe_node(v));
+  } else {
+    if (quoted(v)) fail("must be " + what + ", got " + describe_node(v));
+    if (type == T::number && yaml_special_float(s)) fail("must be a finite number, got " + s);
+    if (!decimal_syntax(s, type == T::integer)) {
+      fail("must be " + what + ", got " + describe_node(v));
+    }
+    errno = 0;
+    const double x = std::strtod(s.c_str(), nullptr);
+    if (!std::isfinite(x) || (errno == ERANGE && std::abs(x) > 1.0)) {
+      fail("number " + s + " is out of range (must be a finite number)");
+    }
+    if (type == T::integer && std::abs(x) > 2147483647.0) fail("integer " + s + " is out of range");
+    switch (constraint) {
+      case C::positive:
+        if (!(x > 0)) fail("must be a positive number, got " + s);
+        break;
+      case C::non_negative:
+        if (!(x >= 0)) fail("must be a non-negative number (>= 0), got " + s);
+        break;
+      case C::at_least_one:
+        if (!(x >= 1)) fail("must be an integer >= 1, got " + s);
+        break;
+      case C::poisson:
+        if (!(x > -1.0 && x < 0.5)) fail("must be a Poisson ratio in (-1, 0.5), got " + s);
+        break;
+      default:
+        break;
+    }
+  }
+  if (constraint == C::one_of) {
+    std::string canonical = s;
+    if (type == T::integer) canonical = std::to_string(std::stoll(s));
+    if (std::find(choices.begin(), choices.end(), canonical) == choices.end()) {
+      fail("must be " + choices_text(choices) + ", got " + describe_node(v));
+    }
+  }
+}
+
+void check_vec2(const YAML::Node& v, const std::string& path, const std::string& file) {
+  if (!v.IsSequence() || v.size() != 2) {
+    fail_at(v, file, path, "must be a point [x2, x3] of two numbers, got " + describe_node(v));
+  }
+  check_scalar(T::number, C::none, {}, v[0], path + "[1]", file);
+  check_scalar(T::number, C::none, {}, v[1], path + "[2]", file);
+}
+
+double to_number(const YAML::Node& v) { return std::strtod(v.Scalar().c_str(), nullptr); }
+
+}  // namespace
+
+SourceLocation location(const YAML::Node& node, const std::string& file) {
+  SourceLocation where{file, 0, 0};
+  if (node.IsDefined()) {
+    const YAML::Mark m = node.Mark();
+    if (m.line >= 0) where.line = m.line + 1;
+    if (m.column >= 0) where.column = m.column + 1;
+  }
+  return where;
+}
+
+std::string describe_node(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing (an empty value)";
+  if (n.IsSequence()) return fmt::format("a list of {} items", n.size());
+  if (n.IsMap()) return "a map";
+  std::string s = n.Scalar();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  }
+  return quoted(n) ? "the string \"" + s + "\"" : "`" + s + "`";
+}
+
+Fields::Fields(const YAML::Node& node, std::string_view kind, std::string path, std::string file)
+    : node_(node), schema_(&schema(kind)), path_(std::move(path)), file_(std::move(file)) {
+  if (!node_.IsMap()) {
+    fail_at(node_, file_, path_, "must be a map (" + schema_->kind + "), got " + describe_node(node_));
+  }
+  std::vector<std::pair<std::string, int>> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) fail_at(key, file_, path_, "keys must be plain names, got " + describe_node(key));
+    const std::string& k = key.Scalar();
+    for (const auto& [name, line] : seen) {
+      if (name == k) {
+        fail_at(key, file_, path_, fmt::format("duplicate key `{}` (first given at line {})", k, line));
+      }
+    }
+    seen.emplace_back(k, location(key, file_).line);
+    const Field* f = schema_->find(k);
+    if (!f) {
+      std::string hint, accepted;
+      for (const Field& g : schema_->fields) {
+        accepted += (accepted.empty() ? "" : ", ") + g.key;
+        if (hint.empty() && edit_distance(k, g.key) <= (g.key.size() >= 4 ? 2u : 1u)) {
+          hint = " (did you mean `" + g.key + "`?)";
+        }
+      }
+      std::string shown = describe_node(key);
+      fail_at(key, file_, path_,
+              "unknown key " + shown + hint + " in " + schema_->kind + "; accepted keys: " + accepted);
+    }
+    // An empty value has no position of its own (yaml-cpp marks the next token): point at the key.
+    if (it->second.IsNull()) {
+      const std::string t = type_name(*f);
+      const std::string expected = f->type == T::boolean ? "true or false"
+                                 : f->type == T::vec2    ? "a point " + t
+                                 : f->type == T::integer ? "an " + t
+                                                         : "a " + t;
+      fail_at(key, file_, Fields::path(k), "must be " + expected + ", got nothing (an empty value)");
+    }
+    check_value(*f, it->second);
+  }
+  for (const Field& f : schema_->fields) {
+    if (f.required && !node_[f.key].IsDefined()) {
+      std::string c = constraint_text(f);
+      fail_at(node_, file_, path_,
+              fmt::format("missing required key `{}` ({}{}: {})", f.key, type_name(f),
+                          c.empty() ? "" : ", " + c, f.description));
+    }
+  }
+}
+
+void Fields::check_value(const Field& f, const YAML::Node& v) const {
+  const std::string p = path(f.key);
+  switch (f.type) {
+    case T::number:
+    case T::integer:
+    case T::string:
+    case T::boolean:
+      check_scalar(f.type, f.constraint, f.choices, v, p, file_);
+      return;
+    case T::vec2:
+      check_vec2(v, p, file_);
+      return;
+    case T::map:
+      if (!v.IsMap()) fail_at(v, file_, p, "must be a map (" + type_name(f) + "), got " + describe_node(v));
+      if (f.constraint == C::non_empty && v.size() == 0) fail_at(v, file_, p, "must not be empty");
+      return;
+    case T::list:
+      if (!v.IsSequence()) fail_at(v, file_, p, "must be a list (" + type_name(f) + "), got " + describe_node(v));
+      if (f.constraint == C::non_empty && v.size() == 0) fail_at(v, file_, p, "must not be empty");
+      if (f.constraint == C::one_of &&
+          std::find(f.choices.begin(), f.choices.end(), std::to_string(v.size())) == f.choices.end()) {
+        fail_at(v, file_, p, fmt::format("must have {} items, got {}", choices_text(f.choices), v.size()));
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string ip = fmt::format("{}[{}]", p, i + 1);
+        if (f.item == T::vec2) check_vec2(v[i], ip, file_);
+        else if (f.item != T::map && f.item != T::list) check_scalar(f.item, f.item_constraint, {}, v[i], ip, file_);
+      }
+      return;
+  }
+}
+
+const Field& Fields::field(std::string_view key) const {
+  const Field* f = schema_->find(key);
+  if (!f) throw std::logic_error(fmt::format("schema {} has no field '{}'", schema_->kind, key));
+  return *f;
+}
+
+bool Fields::has(std::string_view key) const {
+  field(key);
+  return node_[std::string(key)].IsDefined();
+}
+
+double Fields::number(std::string_view key) const {
+  const Field& f = field(key);
+  if (has(key)) return to_number(node_[f.key]);
+  if (!f.default_value.is_number()) throw std::logic_error("no default for " + f.key);
+  return f.default_value.get<double>();
+}
+
+int Fields::integer(std::string_view key) const {
+  const Field& f = field(key);
+  if (has(key)) return static_cast<int>(std::stoll(node_[f.key].Scalar()));
+  if (!f.default_value.is_number_integer()) throw std::logic_error("no default for " + f.key);
+  return f.default_value.get<int>();
+}
+
+std::string Fields::string(std::string_view key) const {
+  const Field& f = field(key);
+  if (has(key)) return node_[f.key].Scalar();
+  if (!f.default_value.is_string()) throw std::logic_error("no default for " + f.key);
+  return f.default_value.get<std::string>();
+}
+
+bool Fields::boolean(std::string_view key) const {
+  const Field& f = field(key);
+  if (has(key)) return node_[f.key].Scalar() == "true";
+  if (!f.default_value.is_boolean()) throw std::logic_error("no default for " + f.key);
+  return f.default_value.get<bool>();
+}
+
+Eigen::Vector2d Fields::vec2(std::string_view key) const {
+  const YAML::Node v = node_[field(key).key];
+  return {to_number(v[0]), to_number(v[1])};
+}
+
+std::vector<Eigen::Vector2d> Fields::vec2_list(std::string_view key) const {
+  std::vector<Eigen::Vector2d> out;
+  for (const YAML::Node& v : node(key)) out.emplace_back(to_number(v[0]), to_number(v[1]));
+  return out;
+}
+
+std::vector<int> Fields::integer_list(std::string_view key) const {
+  std::vector<int> out;
+  for (const YAML::Node& v : node(key)) out.push_back(static_cast<int>(std::stoll(v.Scalar())));
+  return out;
+}
+
+YAML::Node Fields::node(std::string_view key) const {
+  const Field& f = field(key);
+  if (has(key)) return node_[f.key];
+  return f.type == T::map ? YAML::Node(YAML::NodeType::Map) : YAML::Node(YAML::NodeType::Sequence);
+}
+
+std::string Fields::path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+SourceLocation Fields::where() const { return location(node_, file_); }
+
+SourceLocation Fields::where(std::string_view key) const {
+  return has(key) ? location(node_[std::string(key)], file_) : where();
+}
+
+void Fields::fail(std::string_view key, const std::string& message) const {
+  throw InputError(where(key), path(key) + ": " + message);
+}
+
+void Fields::fail(const std::string& message) const {
+  throw InputError(where(), path_.empty() ? message : path_ + ": " + message);
+}
+
+}  // namespace rota::io

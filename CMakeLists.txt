@@ -20,9 +20,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
-# UMFPACK (SuiteSparse) factors the section solver's saddle-point system.
-find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+# CHOLMOD (SuiteSparse) factors the section solver's warping stiffness.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/core/version.hpp @ONLY)
 
@@ -30,9 +30,9 @@ configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/c
 file(GLOB_RECURSE ROTA_LIB_SOURCES CONFIGURE_DEPENDS src/rota/*.cpp)
 add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
 target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-target_include_directories(rota_lib PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_include_directories(rota_lib PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
-                      ${UMFPACK_LIBRARY})
+                      ${CHOLMOD_LIBRARY})
 target_compile_definitions(rota_lib PUBLIC ROTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(GLOB ROTA_APP_SOURCES CONFIGURE_DEPENDS apps/rota/*.cpp)

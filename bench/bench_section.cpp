@@ -2,13 +2,17 @@
 //
 // Two families of cases:
 //  - the Chandra CUS (15)6 box at its default mesh density: what a user's typical run costs;
-//  - solid rectangles of about 1k, 10k and 50k elements (order 1 and 2): how the cost grows with
-//    the mesh, so Google Benchmark (->Complexity) and tools/bench_table.py can fit the exponent.
+//  - solid rectangles of about 1k, 10k and 50k elements (order 1 and 2; order 2 at 50k only with
+//    --large): how the cost grows with the mesh, so Google Benchmark (->Complexity) and
+//    tools/bench_table.py can fit the exponent.
 //
 // Counters: elements, nodes and DOFs (3 warping displacements per node) of the mesh analysed.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <exception>
+#include <string>
+#include <vector>
 
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -63,26 +67,35 @@ void set_counters(benchmark::State& state, const SectionMesh& mesh) {
   state.SetComplexityN(int64_t(mesh.elements.size()));
 }
 
-// Mesh + solve, as `rota section` does.
+// Mesh + solve, as `rota section` does. A failing analysis marks the case as an error (shown by
+// the reporters) instead of aborting the whole run.
 void run_full(benchmark::State& state, const SectionSpec& spec) {
-  const MaterialTable table = materials();
-  SectionMesh mesh;
-  for (auto _ : state) {
-    mesh = build_section_mesh(spec, table);
-    SectionResult r = analyze_section(mesh);
-    benchmark::DoNotOptimize(r.stiffness.data());
+  try {
+    const MaterialTable table = materials();
+    SectionMesh mesh;
+    for (auto _ : state) {
+      mesh = build_section_mesh(spec, table);
+      SectionResult r = analyze_section(mesh);
+      benchmark::DoNotOptimize(r.stiffness.data());
+    }
+    set_counters(state, mesh);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
   }
-  set_counters(state, mesh);
 }
 
 // Solve only: the mesh is built once outside the timed loop.
 void run_solve(benchmark::State& state, const SectionSpec& spec) {
-  const SectionMesh mesh = build_section_mesh(spec, materials());
-  for (auto _ : state) {
-    SectionResult r = analyze_section(mesh);
-    benchmark::DoNotOptimize(r.stiffness.data());
+  try {
+    const SectionMesh mesh = build_section_mesh(spec, materials());
+    for (auto _ : state) {
+      SectionResult r = analyze_section(mesh);
+      benchmark::DoNotOptimize(r.stiffness.data());
+    }
+    set_counters(state, mesh);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
   }
-  set_counters(state, mesh);
 }
 
 void BM_ChandraBox_MeshAndSolve(benchmark::State& state) { run_full(state, chandra_cus_box()); }
@@ -99,19 +112,40 @@ void BM_Rectangle_Order2(benchmark::State& state) {
 BENCHMARK(BM_ChandraBox_MeshAndSolve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChandraBox_Solve)->Unit(benchmark::kMillisecond);
 
-// The big meshes take seconds per solve. Iterations() would apply to every size of a family, so
-// use a short minimum time instead: small meshes repeat a few times, big ones run exactly once.
-BENCHMARK(BM_Rectangle_Order1)
-    ->Arg(32)->Arg(100)->Arg(224)
-    ->MinTime(0.2)
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity();
-BENCHMARK(BM_Rectangle_Order2)
-    ->Arg(32)->Arg(100)->Arg(224)
-    ->MinTime(0.2)
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity();
+// The rectangle families are registered in main: the 50k-element order-2 case (454k DOFs) alone
+// takes over two minutes on a 2-core machine, so it runs only when asked for with --large.
+// Iterations() would apply to every size of a family, so a short minimum time is used instead:
+// small meshes repeat a few times, big ones run exactly once.
+void register_rectangles(bool large) {
+  auto family = [](const char* name, void (*fn)(benchmark::State&), std::vector<int> divisions) {
+    auto* b = benchmark::RegisterBenchmark(name, fn);
+    for (int d : divisions) b->Arg(d);
+    b->MinTime(0.2)->Unit(benchmark::kMillisecond)->Complexity();
+  };
+  family("BM_Rectangle_Order1", BM_Rectangle_Order1, {32, 100, 224});
+  family("BM_Rectangle_Order2", BM_Rectangle_Order2,
+         large ? std::vector<int>{32, 100, 224} : std::vector<int>{32, 100});
+}
+
+// Removes the flag `name` from argv; true when it was there.
+bool take_flag(int& argc, char** argv, const std::string& name) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i] != name) continue;
+    for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+    --argc;
+    return true;
+  }
+  return false;
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  const bool large = take_flag(argc, argv, "--large");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  register_rectangles(large);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,9 +3,10 @@
 exponent of the solve time fitted from the smallest and largest mesh of each family:
 p = log(t_large / t_small) / log(n_large / n_small), so t ~ n^p.
 
-Usage: /usr/bin/python3 tools/bench_table.py BENCH_EXE [--filter REGEX] [--json FILE]
+Usage: /usr/bin/python3 tools/bench_table.py BENCH_EXE [--large] [--filter REGEX] [--json FILE]
   BENCH_EXE  the bench_section executable (e.g. build/bench_section)
-  --filter   passed on as --benchmark_filter (e.g. to skip the 50k-element cases)
+  --large    also run the 50k-element order-2 case (over two minutes by itself)
+  --filter   passed on as --benchmark_filter, e.g. 'Chandra|/32/' for the quick cases only
   --json     read results from a saved --benchmark_format=json file instead of running
 """
 import argparse
@@ -18,8 +19,8 @@ import sys
 TO_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
-def run(exe, filter_regex):
-    cmd = [exe, "--benchmark_format=json"]
+def run(exe, filter_regex, large):
+    cmd = [exe, "--benchmark_format=json"] + (["--large"] if large else [])
     if filter_regex:
         cmd.append(f"--benchmark_filter={filter_regex}")
     try:
@@ -30,16 +31,20 @@ def run(exe, filter_regex):
 
 
 def rows(report):
-    """(family, case, elements, DOFs, time in ms) of each measured run; the aggregates that
+    """(family, case, elements, DOFs, wall and CPU time in ms) of each measured run; the aggregates that
     ->Complexity() adds (BigO, RMS) are left out: the exponent is fitted below instead."""
     out = []
     for b in report["benchmarks"]:
         if b.get("run_type") == "aggregate":
             continue
         name = re.sub(r"/min_time:[0-9.]+|/iterations:\d+", "", b["name"])
+        if b.get("error_occurred"):
+            print(f"bench_table.py: {name} failed: {b.get('error_message', '?')}", file=sys.stderr)
+            continue
         family = name.split("/")[0]
-        ms = b["real_time"] * TO_MS[b.get("time_unit", "ns")]
-        out.append((family, name, int(b.get("elements", 0)), int(b.get("DOFs", 0)), ms))
+        unit = TO_MS[b.get("time_unit", "ns")]
+        out.append((family, name, int(b.get("elements", 0)), int(b.get("DOFs", 0)),
+                    b["real_time"] * unit, b["cpu_time"] * unit))
     return out
 
 
@@ -58,6 +63,7 @@ def exponents(table):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("exe", nargs="?", help="bench_section executable")
+    parser.add_argument("--large", action="store_true", help="include the 50k order-2 case")
     parser.add_argument("--filter", default="", help="--benchmark_filter regex")
     parser.add_argument("--json", help="read a saved JSON report instead of running")
     args = parser.parse_args()
@@ -65,15 +71,15 @@ def main():
         with open(args.json) as f:
             report = json.load(f)
     elif args.exe:
-        report = run(args.exe, args.filter)
+        report = run(args.exe, args.filter, args.large)
     else:
         parser.error("give the bench executable or --json FILE")
 
     table = rows(report)
-    print("| case | elements | DOFs | time (ms) |")
-    print("|---|---:|---:|---:|")
-    for _, name, elements, dofs, ms in table:
-        print(f"| {name} | {elements} | {dofs} | {ms:.1f} |")
+    print("| case | elements | DOFs | time (ms) | CPU (ms) |")
+    print("|---|---:|---:|---:|---:|")
+    for _, name, elements, dofs, ms, cpu in table:
+        print(f"| {name} | {elements} | {dofs} | {ms:.1f} | {cpu:.1f} |")
     print()
     for family, (p, n0, n1) in exponents(table).items():
         print(f"{family}: time ~ elements^{p:.2f} (fitted from {n0} to {n1} elements)")

@@ -154,8 +154,8 @@ def mini_box(ax, x0, labels, caption, detail):
 def draw_layups(ax):
     mini_box(ax, -0.95, ("+θ", "+θ", "+θ", "+θ"), "CUS",
              "same θ on all walls\n(extension-twist)")
-    mini_box(ax, 0.95, ("+θ", "−θ", "", ""), "CAS",
-             "+θ top, −θ bottom\n(flap bending-twist)")
+    mini_box(ax, 0.95, ("+θ", "−θ", "±θ", "±θ"), "CAS",
+             "+θ top, −θ bottom, ±θ sides\n(flap bending-twist)")
     ax.set_xlim(-1.85, 1.85)
     ax.set_ylim(-1.05, 0.6)
     blank(ax)

@@ -90,7 +90,8 @@ def read_nodes(path):
     warping_columns = [f"u{d}_{c}" for c in CASES for d in (1, 2, 3)]
     has_warping = len(header) > 3
     if has_warping and header[3:] != warping_columns:
-        raise InputError(f"{path}: after node,x2,x3 expected the 18 columns {','.join(warping_columns[:3])},...")
+        raise InputError(f"{path}: after node,x2,x3 expected the 18 warping columns "
+                         f"{','.join(warping_columns[:3])},... in the order {','.join(CASES)}")
     if not rows:
         raise InputError(f"{path}: no nodes")
     values = np.array([[number(c, path, i + 2, header[j]) for j, c in enumerate(r)]
@@ -181,11 +182,11 @@ def is_thin_walled(polys, xy):
     return np.median(element_sizes(polys)) < 0.02 * extent(xy)
 
 
-def zoom_window(xy):
-    """A square around the upper-right-most node (a corner of a box, the trailing edge of an
-    aerofoil), large enough to show the wall thickness and the ply elements."""
+def zoom_window(xy, polys):
+    """A square at the upper-right-most node (a corner of a box, the trailing edge of an
+    aerofoil), some ten elements across, enough to show a wall's thickness and its plies."""
     corner = xy[np.argmax(xy[:, 0] + xy[:, 1])]
-    half = 0.09 * extent(xy)
+    half = np.clip(6 * np.median(element_sizes(polys)), 0.03 * extent(xy), 0.09 * extent(xy))
     return corner[0] - 1.6 * half, corner[0] + 0.4 * half, corner[1] - 1.6 * half, corner[1] + 0.4 * half
 
 
@@ -218,7 +219,15 @@ def setup_detail(ax, full_ax, window, title):
                                 edgecolor="0.15", linestyle="--"))
 
 
+def inside(xy, window):
+    x0, x1, y0, y1 = window
+    return xy[(xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1)]
+
+
 def draw_nodes(ax, xy):
+    """Node dots, left out when so many that they would hide the elements."""
+    if len(xy) > 2000:
+        return
     ax.plot(xy[:, 0], xy[:, 1], ".", color="k", markersize=1.5 if len(xy) <= 400 else 0.8)
 
 
@@ -227,7 +236,7 @@ def material_colours(names):
     return {n: cmap(i % cmap.N) for i, n in enumerate(names)}
 
 
-def material_collections(polys, elements, style):
+def material_collection(polys, elements, style):
     names = sorted(set(elements["material"]))
     colour = material_colours(names)
     faces = [colour[m] for m in elements["material"]]
@@ -297,12 +306,11 @@ def plot_mesh(path, name, xy, elements):
     full_style = {"edgecolor": (0, 0, 0, 0.3), "linewidth": 0.1} if thin else \
         {"edgecolor": (0, 0, 0, 0.6), "linewidth": 0.3}
     detail_style = {"edgecolor": (0, 0, 0, 0.6), "linewidth": 0.35}
-    window = zoom_window(xy) if thin else None
-    show_nodes = not thin and len(xy) <= 3000
+    window = zoom_window(xy, polys) if thin else None
 
     def draw(kind, style):
         if kind == "material":
-            return material_collections(polys, elements, style)
+            return material_collection(polys, elements, style)
         return ply_collection(polys, elements["ply"], style), None
 
     for kind, (full, detail, key) in zip(("material", "ply angle"), rows):
@@ -312,14 +320,14 @@ def plot_mesh(path, name, xy, elements):
         if detail is not None:
             detail.add_collection(draw(kind, detail_style)[0])
             setup_detail(detail, full, window, kind)
-            draw_nodes(detail, xy)
-        elif show_nodes:
+            draw_nodes(detail, inside(xy, window))
+        elif not thin:
             draw_nodes(full, xy)
         if handles:
             key.legend(handles=handles, title="material", loc="center left", fontsize=8,
                        title_fontsize=8, frameon=False)
         else:
-            bar = fig.colorbar(collection, cax=key.inset_axes([0.0, 0.1, 0.14, 0.8]))
+            bar = fig.colorbar(collection, cax=key.inset_axes([0.12, 0.1, 0.14, 0.8]))
             bar.set_label("ply angle (deg), from x1 toward s")
     fig.suptitle(mesh_title(name, xy, conn))
     save(fig, path)
@@ -350,7 +358,7 @@ def draw_warping_case(fig, ax, xy, tri, chains, u, title):
     setup_axes(ax, np.vstack([xy, moved]) if scale > 0 else xy, title)
     formatter = ScalarFormatter(useMathText=True)
     formatter.set_powerlimits((-2, 3))
-    bar = fig.colorbar(image, ax=ax, shrink=0.85, pad=0.02, format=formatter)
+    bar = fig.colorbar(image, cax=ax.inset_axes([1.03, 0.0, 0.04, 1.0]), format=formatter)
     bar.set_label("out-of-plane warping u1", fontsize=8)
     bar.ax.tick_params(labelsize=7)
 
@@ -359,8 +367,10 @@ def plot_warping(path, name, xy, elements, warping):
     conn = elements["conn"]
     tri = triangulation(xy, conn)
     chains = boundary_edges(conn)
-    rows, cols = (3, 2) if is_wide(xy) else (2, 3)
-    size = (13, 11) if is_wide(xy) else (17, 9.5)
+    # Panel heights follow the section's aspect ratio, so the figure carries no empty bands.
+    rows, cols, width = (3, 2, 13.0) if is_wide(xy) else (2, 3, 17.0)
+    height = rows * (0.8 * width / cols / aspect(xy) + 1.3) + 0.6
+    size = (width, float(np.clip(height, 5.0, 12.0)))
     fig, axes = plt.subplots(rows, cols, figsize=size, constrained_layout=True)
     for ax, case in zip(axes.flat, CASES):
         draw_warping_case(fig, ax, xy, tri, chains, warping[case], CASE_TITLES[case])
@@ -373,7 +383,7 @@ def save(fig, path):
     """Write through a temporary file so a reader never sees a half-written PNG."""
     tmp = f"{path}.tmp{os.getpid()}.png"
     try:
-        fig.savefig(tmp, dpi=150)
+        fig.savefig(tmp, dpi=150, bbox_inches="tight", pad_inches=0.15)
         os.replace(tmp, path)
     finally:
         plt.close(fig)

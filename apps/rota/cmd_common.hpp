@@ -12,6 +12,8 @@ struct SectionOptions {
   std::string out_dir;    // empty: write no files
   bool plots = true;
   std::optional<int> order;  // overrides every generated section's mesh order
+  std::string about;  // overrides every section's reference point (io::set_point form); empty: keep
+  std::string axes;   // overrides every section's reference axes (io::set_axes form); empty: keep
 };
 
 // Each returns the process exit code; bad input throws rota::InputError.

@@ -10,6 +10,7 @@
 #include "rota/core/version.hpp"
 #include "rota/io/case_file.hpp"
 #include "rota/io/plots.hpp"
+#include "rota/io/reference.hpp"
 #include "rota/io/section_output.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -36,18 +37,30 @@ void print_matrix(const M& m, const std::vector<std::string>& labels) {
   }
 }
 
+// E.g. "shear_center [0.012, -0.003] m; principal axes at 12.5 deg from x2 toward x3".
+std::string reference_text(const io::Reference& requested, const io::ResolvedReference& ref,
+                           const std::string& length) {
+  const std::string axes = requested.axes == "section"     ? "section axes"
+                           : requested.axes == "principal" ? "principal axes"
+                                                           : "axes";
+  return fmt::format("{} [{:.6g}, {:.6g}] {}; {} at {:.6g} deg from x2 toward x3", ref.name, ref.point.x(),
+                     ref.point.y(), length, axes, ref.axes_deg);
+}
+
 void print_section(const section::SectionSpec& spec, const section::SectionMesh& mesh,
-                   const section::SectionResult& r, const std::string& units) {
+                   const section::SectionResult& r, const io::Reference& requested,
+                   const io::MatricesAbout& about, const std::string& units) {
   const io::UnitLabels u = io::unit_labels(units);
   std::cout << fmt::format("Section {} ({}: {} nodes, {} elements of order {})\n", spec.name,
                            type_name(spec), mesh.nodes.size(), mesh.elements.size(),
                            mesh.nodes_per_element() == 8 ? 2 : 1);
-  std::cout << fmt::format("Units {}: force {}, length {}, mass {}. Reference point: section origin.\n",
-                           units, u.force, u.length, u.mass);
+  std::cout << fmt::format("Units {}: force {}, length {}, mass {}.\n", units, u.force, u.length, u.mass);
+  std::cout << fmt::format("Reference point {}.\n", reference_text(requested, about.reference, u.length));
+  std::cout << "The matrices are about this point and axes; the centres are in section coordinates.\n";
   std::cout << "\n6x6 Timoshenko stiffness [strains: gamma11 gamma12 gamma13 kappa1 kappa2 kappa3]\n";
-  print_matrix(r.stiffness, std::vector<std::string>(kComponentNames.begin(), kComponentNames.end()));
+  print_matrix(about.stiffness, std::vector<std::string>(kComponentNames.begin(), kComponentNames.end()));
   std::cout << "\n4x4 classical stiffness\n";
-  print_matrix(r.stiffness_4x4, {"extension", "torsion", "bending_x2", "bending_x3"});
+  print_matrix(about.stiffness_4x4, {"extension", "torsion", "bending_x2", "bending_x3"});
   auto pt = [](const Eigen::Vector2d& p) { return fmt::format("[{:.6g}, {:.6g}]", p.x(), p.y()); };
   std::cout << fmt::format("\nshear centre        {} {}\n", pt(r.shear_center), u.length);
   std::cout << fmt::format("tension centre      {} {}\n", pt(r.tension_center), u.length);
@@ -95,10 +108,14 @@ int run_section(const SectionOptions& o) {
     if (selected.size() > 1) spdlog::info("section {}/{}: {}", i + 1, selected.size(), spec.name);
     const section::SectionMesh mesh = section::build_section_mesh(spec, c.materials);
     const section::SectionResult r = section::analyze_section(mesh);
-    sections[spec.name] = io::section_result_json(mesh, r, c.units);
-    if (!o.json) print_section(spec, mesh, r, c.units);
+    io::Reference requested = c.reference(spec.name);
+    if (!o.about.empty()) io::set_point(requested, o.about);  // checked by the command line
+    if (!o.axes.empty()) io::set_axes(requested, o.axes);
+    const io::MatricesAbout about = io::matrices_about(r, io::resolve(requested, r));
+    sections[spec.name] = io::section_result_json(mesh, r, about, c.units);
+    if (!o.json) print_section(spec, mesh, r, requested, about, c.units);
     if (!o.out_dir.empty()) {
-      io::write_section_csvs(dir, spec.name, mesh, r);
+      io::write_section_csvs(dir, spec.name, mesh, r, about);
       if (o.plots) io::draw_section_plots(dir, spec.name);
     }
   }

@@ -9,10 +9,26 @@
 #include "cmd_common.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/version.hpp"
+#include "rota/io/reference.hpp"
 
 namespace {
 
 int code(rota::ExitCode c) { return static_cast<int>(c); }
+
+// A CLI11 check from a reference setter, so that a bad --about or --axes is a usage error.
+CLI::Validator reference_check(void (*set)(rota::io::Reference&, const std::string&), const char* name) {
+  return CLI::Validator(
+      [set](std::string& text) {
+        rota::io::Reference ref;
+        try {
+          set(ref, text);
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      name);
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"ROTA: composite helicopter rotor blade analysis"};
@@ -36,6 +52,14 @@ int run(int argc, char** argv) {
   sec->add_flag("--no-plots", no_plots, "with -o: do not draw the PNG plots");
   CLI::Option* order_opt = sec->add_option("--order", order, "element order of generated meshes (1 or 2)")
                                ->check(CLI::IsMember({1, 2}));
+  sec->add_option("--about", so.about,
+                  "report the matrices about this point: origin, shear_center, tension_center, "
+                  "mass_center or X2,X3 (overrides the case file)")
+      ->check(reference_check(rota::io::set_point, "POINT"));
+  sec->add_option("--axes", so.axes,
+                  "report the matrices in these axes: section, principal or an angle in degrees "
+                  "from x2 toward x3 (overrides the case file)")
+      ->check(reference_check(rota::io::set_axes, "AXES"));
 
   try {
     app.parse(argc, argv);

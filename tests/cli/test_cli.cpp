@@ -157,6 +157,80 @@ TEST_F(Cli, SectionWritesResultFiles) {
   }
 }
 
+// An open C-section, whose shear centre lies well outside the wall; it asks for its mass centre.
+const char* kChannel = R"(rota: 1
+units: SI
+materials:
+  alu: {E: 7.0e10, nu: 0.33, rho: 2700}
+sections:
+  cee:
+    type: contour
+    segments:
+      - line: {from: [0.03, 0.05], to: [0.0, 0.05]}
+        plies: [{material: alu, thickness: 0.004}]
+      - line: {from: [0.0, 0.05], to: [0.0, -0.05]}
+        plies: [{material: alu, thickness: 0.004}]
+      - line: {from: [0.0, -0.05], to: [0.03, -0.05]}
+        plies: [{material: alu, thickness: 0.004}]
+    reference: {point: mass_center}
+)";
+
+TEST_F(Cli, SectionAboutTheShearCentre) {
+  const fs::path file = dir_ / "channel.yaml";
+  std::ofstream(file) << kChannel;
+  Output o = rota("section " + quoted(file) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  auto s = nlohmann::json::parse(o.out)["sections"]["cee"];
+  EXPECT_EQ(s["reference_point"]["name"], "mass_center");  // from the case file
+  EXPECT_EQ(s["reference_point"]["x2"], s["mass_center"][0]);
+  // K44 F44 = 1 only where torsion is uncoupled from shear; F44 is the same about every point.
+  const double f44 = s["compliance"][3][3].get<double>();
+  EXPECT_GT(s["stiffness"][3][3].get<double>() * f44, 1.01);
+
+  o = rota("section " + quoted(file) + " --json --about shear_center");  // overrides the file
+  ASSERT_EQ(o.code, 0) << o.err;
+  s = nlohmann::json::parse(o.out)["sections"]["cee"];
+  const auto& ref = s["reference_point"];
+  EXPECT_EQ(ref["name"], "shear_center");
+  EXPECT_EQ(ref["x2"], s["shear_center"][0]);
+  EXPECT_EQ(ref["x3"], s["shear_center"][1]);
+  EXPECT_EQ(ref["axes_deg"], 0.0);
+  EXPECT_EQ(s["centres_frame"], "section");
+  EXPECT_LT(s["shear_center"][0].get<double>(), -0.005);  // outside the web, opposite the flanges
+  EXPECT_NEAR(s["compliance"][3][3].get<double>(), f44, 1e-9 * f44);
+  EXPECT_NEAR(s["stiffness"][3][3].get<double>() * f44, 1.0, 1e-8);
+
+  o = rota("section " + quoted(file) + " --about=-0.01,0.002 --axes 30");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("Reference point given [-0.01, 0.002] m; axes at 30 deg"), std::string::npos) << o.out;
+  EXPECT_LT(o.out.find("Reference point"), o.out.find("6x6 Timoshenko stiffness"));
+}
+
+TEST_F(Cli, SectionOriginReferenceIsNamed) {
+  const Output o = rota("section " + quoted(case_) + " --json --section bar");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto doc = nlohmann::json::parse(o.out);
+  EXPECT_EQ(doc["sections"]["bar"]["reference_point"], nlohmann::json({{"name", "origin"}, {"x2", 0.0}, {"x3", 0.0}, {"axes_deg", 0.0}}));
+}
+
+TEST_F(Cli, BadReferenceExits2) {
+  for (const char* args : {"--about foo", "--about 1,2,3", "--axes sideways"}) {
+    const Output o = rota("section " + quoted(case_) + " " + args);
+    EXPECT_EQ(o.code, 2) << args;
+    EXPECT_NE(o.err.find(std::string(args).substr(0, std::string(args).find(' ')) + ": must be"),
+              std::string::npos) << o.err;
+    EXPECT_TRUE(o.out.empty()) << args;
+  }
+  std::string text = kCase;
+  text.replace(text.find("mesh: {divisions: 4}"), 20, "reference: {point: [0.1]}");
+  const fs::path file = dir_ / "bad_reference.yaml";
+  std::ofstream(file) << text;
+  const Output o = rota("section " + quoted(file));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err.rfind("error: " + file.string() + ":7:", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find("sections.bar.reference.point: must be origin, shear_center"), std::string::npos) << o.err;
+}
+
 TEST_F(Cli, MissingFileAndUnknownSectionExit2) {
   Output o = rota("section " + quoted(dir_ / "missing.yaml"));
   EXPECT_EQ(o.code, 2);

@@ -423,7 +423,28 @@ bool valid_section_name(const std::string& s) {
   });
 }
 
-section::SectionSpec read_section(const Entry& e, const MaterialTable& materials, const std::string& file) {
+Reference read_reference(const Fields& section) {
+  const Fields f(section.node("reference"), "reference", section.path("reference"), section.file());
+  Reference ref;
+  if (auto word = f.word("point")) {
+    ref.point = *word;
+  } else {
+    ref.point = "given";
+    ref.at = f.vec2("point");
+  }
+  if (auto word = f.word("axes")) {
+    ref.axes = *word;
+  } else {
+    ref.axes = "angle";
+    ref.angle_deg = f.number("axes");
+  }
+  return ref;
+}
+
+// Reads the section of entry `e` into c.sections and its reference into c.references.
+void read_section(const Entry& e, Case& c) {
+  const MaterialTable& materials = c.materials;
+  const std::string& file = c.file;
   const std::string path = "sections." + e.name;
   if (!valid_section_name(e.name)) {
     throw InputError(location(e.key, file),
@@ -455,7 +476,8 @@ section::SectionSpec read_section(const Entry& e, const MaterialTable& materials
   const auto* mesh = std::get_if<section::MeshSpec>(&spec.geometry);
   spec.mesh = read_density(f, mesh != nullptr, mesh ? int(mesh->elements.front().nodes.size()) : 0,
                            extent(spec.geometry));
-  return spec;
+  c.references[spec.name] = read_reference(f);
+  c.sections.push_back(std::move(spec));
 }
 
 Case parse_root(const YAML::Node& root, const std::string& file) {
@@ -480,7 +502,7 @@ Case parse_root(const YAML::Node& root, const std::string& file) {
   c.title = f.string("title");
   read_materials(f, c);
   for (const Entry& e : named_entries(f.node("sections"), "sections", "section", file)) {
-    c.sections.push_back(read_section(e, c.materials, file));
+    read_section(e, c);
   }
   return c;
 }
@@ -492,6 +514,11 @@ const section::SectionSpec* Case::find_section(const std::string& name) const {
     if (s.name == name) return &s;
   }
   return nullptr;
+}
+
+Reference Case::reference(const std::string& name) const {
+  const auto it = references.find(name);
+  return it == references.end() ? Reference{} : it->second;
 }
 
 Case parse_case(const std::string& text, const std::string& file) {

@@ -1,11 +1,13 @@
 #pragma once
 // Reading a case file (YAML) into validated section specifications and materials.
 // Every problem with the file throws rota::InputError located at the offending node.
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "rota/core/error.hpp"
+#include "rota/io/reference.hpp"
 #include "rota/section/section_spec.hpp"
 
 namespace rota::io {
@@ -26,9 +28,13 @@ struct Case {
   std::vector<MaterialInput> material_inputs;  // file order
   section::MaterialTable materials;
   std::vector<section::SectionSpec> sections;  // file order
+  std::map<std::string, Reference> references;  // by section name, every section
+
 
   // The section called `name`, or nullptr.
   const section::SectionSpec* find_section(const std::string& name) const;
+  // The `reference` of the section called `name` (the default for an unknown name).
+  Reference reference(const std::string& name) const;
 };
 
 // Reads and validates the case file at `path`.

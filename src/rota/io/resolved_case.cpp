@@ -75,6 +75,9 @@ Json resolved_case_json(const Case& c) {
     Json j = std::visit([](const auto& g) { return geometry(g); }, s.geometry);
     j["mesh"] = {{"order", s.mesh.order}, {"elements_per_ply", s.mesh.elements_per_ply},
                  {"element_size", s.mesh.element_size}, {"divisions", s.mesh.divisions}};
+    const Reference ref = c.reference(s.name);
+    j["reference"] = {{"point", ref.point == "given" ? point(ref.at) : Json(ref.point)},
+                      {"axes", ref.axes == "angle" ? Json(ref.angle_deg) : Json(ref.axes)}};
     sections[s.name] = j;
   }
   return {{"rota", c.version}, {"units", c.units}, {"title", c.title},

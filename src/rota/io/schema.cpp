@@ -43,6 +43,11 @@ Field one_of(Field f, std::vector<std::string> choices) {
   f.choices = std::move(choices);
   return f;
 }
+// A field that also accepts one of `w` in place of a value of its type.
+Field words(Field f, std::vector<std::string> w) {
+  f.words = std::move(w);
+  return f;
+}
 Field items(Field f, T item, std::string kind, C item_constraint = C::none) {
   f.item = item;
   f.item_kind = std::move(kind);
@@ -119,11 +124,28 @@ std::vector<ObjectSchema> build() {
                "must match the elements' node count. To keep meshes solvable, `element_size` must "
                "be at least 1/2000 of the section's largest dimension."});
 
+  s.push_back({"reference", "Optional key `reference` of every section: the point and axes about which the "
+               "stiffness, compliance, classical stiffness and mass matrix are reported.",
+               {words(opt("point", T::vec2, "origin", C::none,
+                          "reference point: the section origin, one of the section's centres, or "
+                          "coordinates in the section axes [L]"),
+                      {"origin", "shear_center", "tension_center", "mass_center"}),
+                words(opt("axes", T::number, "section", C::none,
+                          "reference axes: the section axes, the principal bending axes "
+                          "(`principal_axis_deg` of the result), or an angle [deg] from x2 toward x3"),
+                      {"section", "principal"})},
+               "The centres (`shear_center`, `tension_center`, `mass_center`) are always reported in "
+               "section coordinates. On the command line `rota section --about POINT --axes AXES` "
+               "overrides both keys for every section."});
+
   auto common = [](std::string type) {
     return std::vector<Field>{
         one_of(req("type", T::string, C::none, "section type"), {std::move(type)}),
         items(opt("mesh", T::map, Json::object(), C::none, "mesh density; every key has a default"), T::map,
-              "mesh density")};
+              "mesh density"),
+        items(opt("reference", T::map, Json::object(), C::none,
+                  "reference point and axes of the reported matrices; every key has a default"),
+              T::map, "reference")};
   };
   auto with = [](std::vector<Field> a, std::vector<Field> b) {
     a.insert(a.end(), b.begin(), b.end());
@@ -232,6 +254,12 @@ std::string type_name(const Field& f) {
     }
     return "?";
   };
+  if (!f.words.empty()) {
+    std::string s;
+    for (const std::string& w : f.words) s += "`" + w + "`, ";
+    s.resize(s.size() - 2);
+    return s + " or " + base(f.type);
+  }
   if (f.type == T::list) {
     if (!f.item_kind.empty()) return "list of " + f.item_kind;
     return "list of " + base(f.item);
@@ -270,6 +298,7 @@ std::string constraint_text(const Field& f) {
 std::string default_text(const Field& f) {
   if (f.required) return "**required**";
   if (!f.default_note.empty()) return f.default_note;
+  if (!f.words.empty() && f.default_value.is_string()) return "`" + f.default_value.get<std::string>() + "`";
   if (f.default_value.is_string()) return "`\"" + f.default_value.get<std::string>() + "\"`";
   return "`" + f.default_value.dump() + "`";
 }
@@ -502,7 +531,8 @@ Fields::Fields(const YAML::Node& node, std::string_view kind, std::string path, 
     // An empty value has no position of its own (yaml-cpp marks the next token): point at the key.
     if (it->second.IsNull()) {
       const std::string t = type_name(*f);
-      const std::string expected = f->type == T::boolean ? "true or false"
+      const std::string expected = !f->words.empty()       ? t
+                                 : f->type == T::boolean ? "true or false"
                                  : f->type == T::vec2    ? "a point " + t
                                  : f->type == T::integer ? "an " + t
                                                          : "a " + t;
@@ -522,6 +552,20 @@ Fields::Fields(const YAML::Node& node, std::string_view kind, std::string path, 
 
 void Fields::check_value(const Field& f, const YAML::Node& v) const {
   const std::string p = path(f.key);
+  if (!f.words.empty()) {
+    if (v.IsScalar() && std::find(f.words.begin(), f.words.end(), v.Scalar()) != f.words.end()) return;
+    // Anything that is neither a keyword nor plainly meant as a value gets the whole choice.
+    const bool meant_as_value =
+        f.type == T::vec2 ? v.IsSequence() && v.size() == 2
+                          : v.IsScalar() && !quoted(v) &&
+                                (decimal_syntax(v.Scalar(), false) || yaml_special_float(v.Scalar()));
+    if (!meant_as_value) {
+      fail_at(v, file_, p,
+              "must be " + choices_text(f.words) + ", or " +
+                  (f.type == T::vec2 ? "a point [x2, x3] of two numbers" : "a number") + ", got " +
+                  describe_node(v));
+    }
+  }
   switch (f.type) {
     case T::number:
     case T::integer:
@@ -600,6 +644,17 @@ std::vector<Eigen::Vector2d> Fields::vec2_list(std::string_view key) const {
   std::vector<Eigen::Vector2d> out;
   for (const YAML::Node& v : node(key)) out.emplace_back(to_number(v[0]), to_number(v[1]));
   return out;
+}
+
+std::optional<std::string> Fields::word(std::string_view key) const {
+  const Field& f = field(key);
+  if (!has(key)) {
+    if (f.default_value.is_string()) return f.default_value.get<std::string>();
+    return std::nullopt;
+  }
+  const YAML::Node v = node_[f.key];
+  if (v.IsScalar() && std::find(f.words.begin(), f.words.end(), v.Scalar()) != f.words.end()) return v.Scalar();
+  return std::nullopt;
 }
 
 std::vector<int> Fields::integer_list(std::string_view key) const {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,7 @@ struct Field {
   FieldType item = FieldType::map;   // type of list items / map values
   Constraint item_constraint = Constraint::none;
   std::string item_kind;             // list items / map values that are objects: their kind
+  std::vector<std::string> words;    // keywords accepted instead of a value of `type`
   std::string description;           // one line, with units: [F] force, [L] length, [M] mass
 };
 
@@ -78,6 +80,9 @@ class Fields {
   Eigen::Vector2d vec2(std::string_view key) const;
   std::vector<Eigen::Vector2d> vec2_list(std::string_view key) const;
   std::vector<int> integer_list(std::string_view key) const;
+  // For a field that accepts keywords: the keyword given (or the default, when absent), or
+  // nothing when a value of the field's type is given.
+  std::optional<std::string> word(std::string_view key) const;
   // A list or map value (an empty sequence when absent).
   YAML::Node node(std::string_view key) const;
 

@@ -48,21 +48,23 @@ UnitLabels unit_labels(const std::string& units) {
   return {"N", "m", "kg"};
 }
 
-Json section_result_json(const SectionMesh& mesh, const SectionResult& r, const std::string& units) {
+Json section_result_json(const SectionMesh& mesh, const SectionResult& r, const MatricesAbout& about,
+                         const std::string& units) {
   const UnitLabels u = unit_labels(units);
   Json order = Json::array();
   for (const char* n : kComponentNames) order.push_back(n);
   Json constants = Json::object();
   for (const auto& [name, value] : r.constants) constants[name] = value;
+  const ResolvedReference& ref = about.reference;
   return {
-      {"stiffness", rows(r.stiffness)},
-      {"compliance", rows(r.compliance)},
-      {"stiffness_4x4", rows(r.stiffness_4x4)},
+      {"stiffness", rows(about.stiffness)},
+      {"compliance", rows(about.compliance)},
+      {"stiffness_4x4", rows(about.stiffness_4x4)},
       {"shear_center", point(r.shear_center)},
       {"tension_center", point(r.tension_center)},
       {"mass_center", point(r.mass_center)},
       {"mass_per_length", r.mass_per_length},
-      {"mass_matrix", rows(r.mass_matrix)},
+      {"mass_matrix", rows(about.mass_matrix)},
       {"area", r.area},
       {"principal_axis_deg", r.principal_axis_deg},
       {"mesh", {{"nodes", mesh.nodes.size()}, {"elements", mesh.elements.size()},
@@ -71,19 +73,21 @@ Json section_result_json(const SectionMesh& mesh, const SectionResult& r, const 
       {"stiffness_4x4_order", {"extension", "torsion", "bending_x2", "bending_x3"}},
       {"mass_matrix_order", {"u1", "u2", "u3", "theta1", "theta2", "theta3"}},
       {"constants", constants},
-      {"reference_point", "section origin"},
+      {"reference_point", {{"name", ref.name}, {"x2", ref.point.x()}, {"x3", ref.point.y()},
+                           {"axes_deg", ref.axes_deg}}},
+      {"centres_frame", "section"},
       {"units", {{"system", units}, {"force", u.force}, {"length", u.length}, {"mass", u.mass}}},
   };
 }
 
 void write_section_csvs(const std::filesystem::path& dir, const std::string& name,
-                        const SectionMesh& mesh, const SectionResult& r) {
+                        const SectionMesh& mesh, const SectionResult& r, const MatricesAbout& about) {
   std::string k = "";
   for (const char* c : kComponentNames) k += std::string(",") + c;
   k += "\n";
   for (int i = 0; i < 6; ++i) {
     k += kComponentNames[i];
-    for (int j = 0; j < 6; ++j) k += "," + num(r.stiffness(i, j));
+    for (int j = 0; j < 6; ++j) k += "," + num(about.stiffness(i, j));
     k += "\n";
   }
   write_file_atomic(dir / (name + "_stiffness.csv"), k);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "rota/io/reference.hpp"
 #include "rota/io/schema.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -15,14 +16,16 @@ struct UnitLabels {
 };
 UnitLabels unit_labels(const std::string& units);  // "SI" or "US"
 
-// The result of one section: matrices as lists of rows, points as [x2, x3], about the origin.
+// The result of one section: matrices as lists of rows, about the reference of `about`; points
+// as [x2, x3] in section coordinates.
 Json section_result_json(const section::SectionMesh& mesh, const section::SectionResult& result,
-                         const std::string& units);
+                         const MatricesAbout& about, const std::string& units);
 
-// DIR/NAME_stiffness.csv, DIR/NAME_nodes.csv (coordinates and warping of the six unit load
+// DIR/NAME_stiffness.csv (about the reference of `about`), DIR/NAME_nodes.csv (coordinates and warping of the six unit load
 // cases), DIR/NAME_elements.csv (connectivity, material, angles, region).
 void write_section_csvs(const std::filesystem::path& dir, const std::string& name,
-                        const section::SectionMesh& mesh, const section::SectionResult& result);
+                        const section::SectionMesh& mesh, const section::SectionResult& result,
+                        const MatricesAbout& about);
 
 // Writes to a temporary file beside `path`, then renames it: readers never see half a file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);

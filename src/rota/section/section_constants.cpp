@@ -1,5 +1,6 @@
 #include "rota/section/section_constants.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "rota/core/quadrature.hpp"
@@ -17,9 +18,67 @@ Eigen::Matrix3d reduced_stiffness(const Matrix6& C) {
   return Sb.inverse();
 }
 
+namespace {
+// The integrals, accumulated in a plain array (a string-keyed map per Gauss point is slow).
+enum Constant {
+  kEA,
+  kEAeta,
+  kEAzeta,
+  kEIetaeta,
+  kEIetazeta,
+  kEIzetazeta,
+  kEAC0,
+  kEAC1,
+  kEAC2,
+  kEAC3,
+  kGAeta,
+  kGAzeta,
+  kGAetazeta,
+  kGAeta_torsion,
+  kGAzeta_torsion,
+  kGJ0,
+  kGJ,
+  kEAD0,
+  kEAD1,
+  kEAD2,
+  kEAD3,
+  kEAD4,
+  kEAD5,
+  kEAD6,
+  kEAD7,
+  kEAB0,
+  kEAB1,
+  kEAB2,
+  kEAB3,
+  kEAB4,
+  kEAB5,
+  kEAB6,
+  kEAB7,
+  kEAB8,
+  kEAB9,
+  kEAB10,
+  kEAB11,
+  kEAB12,
+  kEAB13,
+  kEAB14,
+  kEAB15,
+  km,
+  km_eta,
+  km_zeta,
+  kIm_etaeta,
+  kIm_etazeta,
+  kIm_zetazeta,
+  kmD0,
+  kmD1,
+  kmD2,
+  kmD3,
+  kCount
+};
+const char* const kNames[kCount] = {"EA", "EAeta", "EAzeta", "EIetaeta", "EIetazeta", "EIzetazeta", "EAC0", "EAC1", "EAC2", "EAC3", "GAeta", "GAzeta", "GAetazeta", "GAeta_torsion", "GAzeta_torsion", "GJ0", "GJ", "EAD0", "EAD1", "EAD2", "EAD3", "EAD4", "EAD5", "EAD6", "EAD7", "EAB0", "EAB1", "EAB2", "EAB3", "EAB4", "EAB5", "EAB6", "EAB7", "EAB8", "EAB9", "EAB10", "EAB11", "EAB12", "EAB13", "EAB14", "EAB15", "m", "m_eta", "m_zeta", "Im_etaeta", "Im_etazeta", "Im_zetazeta", "mD0", "mD1", "mD2", "mD3"};
+}  // namespace
+
 std::map<std::string, double> section_constants(const SectionMesh& mesh, const Eigen::VectorXd& psi) {
-  std::map<std::string, double> c;
-  auto add = [&](const char* key, double v) { c[key] += v; };
+  std::array<double, kCount> sum{};
   const std::vector<Matrix6> Cel = element_stiffnesses(mesh);
   for (size_t e = 0; e < mesh.elements.size(); ++e) {
     const auto& el = mesh.elements[e];
@@ -54,59 +113,61 @@ std::map<std::string, double> section_constants(const SectionMesh& mesh, const E
         const double s16 = Pe - z, s15 = Pz + h;        // with warping
         const double twist_c = -z * Q16 + h * Q15;      // axial stress per unit rigid twist
         const double warp_c = Q16 * Pe + Q15 * Pz;      // axial stress per unit warping gradient
-        add("EA", w * Q11);
-        add("EAeta", w * Q11 * h);
-        add("EAzeta", w * Q11 * z);
-        add("EIetaeta", w * Q11 * z * z);
-        add("EIetazeta", w * Q11 * h * z);
-        add("EIzetazeta", w * Q11 * h * h);
-        add("EAC0", w * Q11 * r2);
-        add("EAC1", w * Q11 * r2 * h);
-        add("EAC2", w * Q11 * r2 * z);
-        add("EAC3", w * Q11 * r2 * r2);
-        add("GAeta", w * Q66);
-        add("GAzeta", w * Q55);
-        add("GAetazeta", w * Q56);
-        add("GAeta_torsion", w * (t16 * Q66 + t15 * Q56));
-        add("GAzeta_torsion", w * (t16 * Q56 + t15 * Q55));
-        add("GJ0", w * (Q66 * t16 * t16 + 2 * Q56 * t16 * t15 + Q55 * t15 * t15));
-        add("GJ", w * (Q66 * s16 * s16 + 2 * Q56 * s16 * s15 + Q55 * s15 * s15));
-        add("EAD0", w * Q11 * P);
-        add("EAD1", w * Q11 * P * h);
-        add("EAD2", w * Q11 * P * z);
-        add("EAD3", w * Q11 * P * P);
-        add("EAD4", w * Q11 * P * r2);
-        add("EAD5", w * (Q66 * Pe + Q56 * Pz));
-        add("EAD6", w * (Q56 * Pe + Q55 * Pz));
-        add("EAD7", w * (Q66 * Pe * Pe + 2 * Q56 * Pe * Pz + Q55 * Pz * Pz));
-        add("EAB0", w * Q16);
-        add("EAB1", w * Q15);
-        add("EAB2", w * Q16 * h);
-        add("EAB3", w * Q16 * z);
-        add("EAB4", w * Q15 * h);
-        add("EAB5", w * Q15 * z);
-        add("EAB6", w * twist_c);
-        add("EAB7", w * twist_c * h);
-        add("EAB8", w * twist_c * z);
-        add("EAB9", w * warp_c);
-        add("EAB10", w * warp_c * h);
-        add("EAB11", w * warp_c * z);
-        add("EAB12", w * Q16 * P);
-        add("EAB13", w * Q15 * P);
-        add("EAB14", w * twist_c * P);
-        add("EAB15", w * warp_c * P);
-        add("m", w * rho);
-        add("m_eta", w * rho * h);
-        add("m_zeta", w * rho * z);
-        add("Im_etaeta", w * rho * z * z);
-        add("Im_etazeta", w * rho * h * z);
-        add("Im_zetazeta", w * rho * h * h);
-        add("mD0", w * rho * P);
-        add("mD1", w * rho * P * h);
-        add("mD2", w * rho * P * z);
-        add("mD3", w * rho * P * P);
+        sum[kEA] += w * Q11;
+        sum[kEAeta] += w * Q11 * h;
+        sum[kEAzeta] += w * Q11 * z;
+        sum[kEIetaeta] += w * Q11 * z * z;
+        sum[kEIetazeta] += w * Q11 * h * z;
+        sum[kEIzetazeta] += w * Q11 * h * h;
+        sum[kEAC0] += w * Q11 * r2;
+        sum[kEAC1] += w * Q11 * r2 * h;
+        sum[kEAC2] += w * Q11 * r2 * z;
+        sum[kEAC3] += w * Q11 * r2 * r2;
+        sum[kGAeta] += w * Q66;
+        sum[kGAzeta] += w * Q55;
+        sum[kGAetazeta] += w * Q56;
+        sum[kGAeta_torsion] += w * (t16 * Q66 + t15 * Q56);
+        sum[kGAzeta_torsion] += w * (t16 * Q56 + t15 * Q55);
+        sum[kGJ0] += w * (Q66 * t16 * t16 + 2 * Q56 * t16 * t15 + Q55 * t15 * t15);
+        sum[kGJ] += w * (Q66 * s16 * s16 + 2 * Q56 * s16 * s15 + Q55 * s15 * s15);
+        sum[kEAD0] += w * Q11 * P;
+        sum[kEAD1] += w * Q11 * P * h;
+        sum[kEAD2] += w * Q11 * P * z;
+        sum[kEAD3] += w * Q11 * P * P;
+        sum[kEAD4] += w * Q11 * P * r2;
+        sum[kEAD5] += w * (Q66 * Pe + Q56 * Pz);
+        sum[kEAD6] += w * (Q56 * Pe + Q55 * Pz);
+        sum[kEAD7] += w * (Q66 * Pe * Pe + 2 * Q56 * Pe * Pz + Q55 * Pz * Pz);
+        sum[kEAB0] += w * Q16;
+        sum[kEAB1] += w * Q15;
+        sum[kEAB2] += w * Q16 * h;
+        sum[kEAB3] += w * Q16 * z;
+        sum[kEAB4] += w * Q15 * h;
+        sum[kEAB5] += w * Q15 * z;
+        sum[kEAB6] += w * twist_c;
+        sum[kEAB7] += w * twist_c * h;
+        sum[kEAB8] += w * twist_c * z;
+        sum[kEAB9] += w * warp_c;
+        sum[kEAB10] += w * warp_c * h;
+        sum[kEAB11] += w * warp_c * z;
+        sum[kEAB12] += w * Q16 * P;
+        sum[kEAB13] += w * Q15 * P;
+        sum[kEAB14] += w * twist_c * P;
+        sum[kEAB15] += w * warp_c * P;
+        sum[km] += w * rho;
+        sum[km_eta] += w * rho * h;
+        sum[km_zeta] += w * rho * z;
+        sum[kIm_etaeta] += w * rho * z * z;
+        sum[kIm_etazeta] += w * rho * h * z;
+        sum[kIm_zetazeta] += w * rho * h * h;
+        sum[kmD0] += w * rho * P;
+        sum[kmD1] += w * rho * P * h;
+        sum[kmD2] += w * rho * P * z;
+        sum[kmD3] += w * rho * P * P;
       }
   }
+  std::map<std::string, double> c;
+  for (int k = 0; k < kCount; ++k) c[kNames[k]] = sum[k];
   // Radii of gyration: polar (modulus weighted) and principal mass radii about the mass centre.
   if (c["EA"] > 0) c["k_A"] = std::sqrt((c["EIetaeta"] + c["EIzetazeta"]) / c["EA"]);
   const double m = c["m"];

@@ -28,15 +28,14 @@ SectionResult box(double b, double h, double t, int order = 2) {
   return analyze_section(build_section_mesh(spec, {{"al", kAl}}));
 }
 
-SectionResult tube(double ro, const Layup& plies, double element_size = 0.0) {
+SectionResult tube(double ro, const Layup& plies, const Material& m = kAl) {
   SectionSpec spec;
   spec.name = "tube";
   TubeSpec g;
   g.outer_radius = ro;
   g.plies = plies;
   spec.geometry = g;
-  spec.mesh.element_size = element_size;
-  return analyze_section(build_section_mesh(spec, {{"al", kAl}}));
+  return analyze_section(build_section_mesh(spec, {{"al", m}}));
 }
 
 SectionResult open_contour(std::vector<ContourSegment> segments) {
@@ -125,14 +124,7 @@ TEST(ClosedFormSolid, CircleTorsionAndShearCoefficient) {
   const SectionResult res = tube(r, plies);
   EXPECT_LT(test::rel_err(res.stiffness(3, 3), G * M_PI / 2), 1e-4);
 
-  const Material nu0 = Material::isotropic("al", E, 0.0, 1.0);
-  SectionSpec spec;
-  spec.name = "disk";
-  TubeSpec g;
-  g.outer_radius = r;
-  g.plies = plies;
-  spec.geometry = g;
-  const SectionResult s = analyze_section(build_section_mesh(spec, {{"al", nu0}}));
+  const SectionResult s = tube(r, plies, Material::isotropic("al", E, 0.0, 1.0));
   const double GA = E / 2 * M_PI * r * r;
   EXPECT_LT(test::rel_err(s.stiffness(1, 1) / GA, 6.0 / 7.0), 2e-4);
   EXPECT_LT(test::rel_err(s.stiffness(2, 2) / GA, 6.0 / 7.0), 2e-4);

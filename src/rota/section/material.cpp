@@ -40,33 +40,19 @@ bool Material::positive_definite() const {
   return eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().maxCoeff();
 }
 
-// Voigt index of the symmetric pair (i, j) in the order [11, 22, 33, 23, 13, 12].
-static int voigt(int i, int j) {
-  if (i == j) return i;
-  return 6 - i - j;  // (1,2)->3, (0,2)->4, (0,1)->5
-}
-
 Matrix6 rotate_stiffness(const Matrix6& C, const Eigen::Matrix3d& a) {
-  // With engineering shear strains, C_IJ equals the tensor component C_ijkl, so the rotation is
-  // the plain fourth-order tensor rotation C'_ijkl = a_ip a_jq a_kr a_ls C_pqrs.
-  Matrix6 out = Matrix6::Zero();
+  // Bond's stress transformation M (sigma_B = M sigma_A in Voigt form); with engineering shear
+  // strains eps_A = M^T eps_B, so C_B = M C_A M^T.
   static const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+  Matrix6 M;
   for (int I = 0; I < 6; ++I) {
     const int i = pairs[I][0], j = pairs[I][1];
     for (int J = 0; J < 6; ++J) {
-      const int k = pairs[J][0], l = pairs[J][1];
-      double sum = 0.0;
-      for (int p = 0; p < 3; ++p)
-        for (int q = 0; q < 3; ++q) {
-          const double apq = a(i, p) * a(j, q);
-          if (apq == 0.0) continue;
-          for (int r = 0; r < 3; ++r)
-            for (int s = 0; s < 3; ++s) sum += apq * a(k, r) * a(l, s) * C(voigt(p, q), voigt(r, s));
-        }
-      out(I, J) = sum;
+      const int p = pairs[J][0], q = pairs[J][1];
+      M(I, J) = p == q ? a(i, p) * a(j, p) : a(i, p) * a(j, q) + a(i, q) * a(j, p);
     }
   }
-  return out;
+  return M * C * M.transpose();
 }
 
 Eigen::Matrix3d ply_axes(double wall_angle_deg, double ply_angle_deg) {

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "rota/section/section_mesh.hpp"
 
@@ -15,6 +16,8 @@ namespace rota::section {
 // section axes: the compliance restricted to those strains, inverted.
 Eigen::Matrix3d reduced_stiffness(const Matrix6& C);
 
-std::map<std::string, double> section_constants(const SectionMesh& mesh, const Eigen::VectorXd& psi);
+// element_stiffness: each element's 6x6 stiffness in section axes (SectionOperators).
+std::map<std::string, double> section_constants(const SectionMesh& mesh, const Eigen::VectorXd& psi,
+                                                const std::vector<Matrix6>& element_stiffness);
 
 }  // namespace rota::section

@@ -26,6 +26,7 @@ struct SectionOperators {
   Eigen::MatrixXd L;         // int (SN)^T C (SZ), dofs x 6
   Eigen::MatrixXd D;         // int N^T Z, dofs x 6: the warping carries no rigid section motion
   Matrix6 A = Matrix6::Zero();  // int (SZ)^T C (SZ)
+  std::vector<Matrix6> element_stiffness;  // C of each element in section axes
 };
 
 // Rigid section modes at a point: 3 x 6.

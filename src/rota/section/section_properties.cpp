@@ -2,9 +2,8 @@
 
 #include <cmath>
 
-#include "rota/core/quadrature.hpp"
+#include "rota/section/quad_points.hpp"
 #include "rota/section/section_operators.hpp"
-#include "rota/section/shape_functions.hpp"
 
 namespace rota::section {
 
@@ -86,25 +85,12 @@ void fill_section_properties(const SectionMesh& mesh, SectionResult& res) {
   res.area = 0.0;
   res.mass_matrix.setZero();
   for (const auto& el : mesh.elements) {
-    const int k = int(el.nodes.size());
-    const GaussRule& g = gauss_legendre(k == 4 ? 2 : 3);
     const double rho = mesh.materials.at(el.material).density;
-    for (size_t a = 0; a < g.points.size(); ++a)
-      for (size_t b = 0; b < g.points.size(); ++b) {
-        const ShapeValues sv = quad_shape(k, g.points[a], g.points[b]);
-        Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
-        Eigen::Vector2d x = Eigen::Vector2d::Zero();
-        for (int i = 0; i < k; ++i) {
-          const Eigen::Vector2d& p = mesh.nodes[el.nodes[i]];
-          x += sv.N(i) * p;
-          J.row(0) += sv.dN(i, 0) * p.transpose();
-          J.row(1) += sv.dN(i, 1) * p.transpose();
-        }
-        const double w = g.weights[a] * g.weights[b] * J.determinant();
-        const auto Z = rigid_modes(x(0), x(1));
-        res.area += w;
-        res.mass_matrix.noalias() += (w * rho) * Z.transpose() * Z;
-      }
+    for_each_quad_point(mesh, el, [&](const auto& p) {
+      const auto Z = rigid_modes(p.x(0), p.x(1));
+      res.area += p.weight;
+      res.mass_matrix.noalias() += (p.weight * rho) * Z.transpose() * Z;
+    });
   }
   res.mass_per_length = res.mass_matrix(0, 0);
   if (res.mass_per_length > 0.0)

@@ -111,7 +111,7 @@ SectionResult analyze_compact(const SectionMesh& mesh, const SolverOptions& opti
     const Eigen::VectorXd w_twist = Wg * theta;
     Eigen::VectorXd psi(mesh.nodes.size());
     for (size_t i = 0; i < mesh.nodes.size(); ++i) psi(i) = w_twist(3 * i);
-    res.constants = section_constants(mesh, psi);
+    res.constants = section_constants(mesh, psi, op.element_stiffness);
   }
   return res;
 }

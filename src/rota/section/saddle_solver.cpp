@@ -1,5 +1,8 @@
 #include "rota/section/saddle_solver.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include "rota/core/error.hpp"
 
 namespace rota::section {
@@ -19,7 +22,47 @@ std::array<int, 4> pin_dofs(const SectionMesh& mesh) {
   const int in_plane = std::abs(ab.x()) >= std::abs(ab.y()) ? 2 : 1;  // u3 if apart along x2
   return {3 * a, 3 * a + 1, 3 * a + 2, 3 * b + in_plane};
 }
+
+// Fill-reducing ordering of the DOFs: nested dissection (METIS, through CHOLMOD) of the node
+// graph, each node's three DOFs kept together. Ordering the node graph is about ten times
+// cheaper than letting CHOLMOD order the DOF matrix, and as good. Empty on failure.
+std::vector<int> node_blocked_ordering(const SparseMatrix& E, cholmod_common& common) {
+  const int nodes = int(E.rows()) / 3;
+  std::vector<std::vector<int>> adj(nodes);
+  for (int k = 0; k < E.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(E, k); it; ++it) adj[it.col() / 3].push_back(int(it.row()) / 3);
+  std::vector<int> p(nodes + 1, 0), i;
+  for (int n = 0; n < nodes; ++n) {
+    auto& a = adj[n];
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    i.insert(i.end(), a.begin(), a.end());
+    p[n + 1] = int(i.size());
+  }
+  cholmod_sparse A{};
+  A.nrow = A.ncol = size_t(nodes);
+  A.nzmax = i.size();
+  A.p = p.data();
+  A.i = i.data();
+  A.stype = 1;  // symmetric, upper part used
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_PATTERN;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  std::vector<int> node_perm(nodes);
+  if (!cholmod_metis(&A, nullptr, 0, 1, node_perm.data(), &common)) return {};
+  std::vector<int> dof_perm(3 * size_t(nodes));
+  for (int k = 0; k < nodes; ++k)
+    for (int c = 0; c < 3; ++c) dof_perm[3 * k + c] = 3 * node_perm[k] + c;
+  return dof_perm;
+}
 }  // namespace
+
+Eigen::MatrixXd SaddleSolver::solve_e0(const Eigen::MatrixXd& b) const {
+  if (perm_.size() == 0) return chol_.solve(b);
+  return perm_.transpose() * Eigen::MatrixXd(chol_.solve(perm_ * b));
+}
 
 SaddleSolver::SaddleSolver(const SectionOperators& op, const SectionMesh& mesh) : n_(op.dofs) {
   const std::array<int, 4> pins = pin_dofs(mesh);
@@ -28,6 +71,18 @@ SaddleSolver::SaddleSolver(const SectionOperators& op, const SectionMesh& mesh) 
 
   SparseMatrix E0 = op.E;
   for (int p : pins) E0.coeffRef(p, p) += kp;
+  const std::vector<int> order = node_blocked_ordering(E0, chol_.cholmod());
+  if (!order.empty()) {
+    // new index of old DOF j: position of j in `order`
+    Eigen::VectorXi inverse(n_);
+    for (int k = 0; k < n_; ++k) inverse(order[k]) = k;
+    perm_ = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>(inverse);
+    SparseMatrix permuted;
+    permuted = E0.selfadjointView<Eigen::Lower>().twistedBy(perm_);
+    E0 = std::move(permuted);
+    chol_.cholmod().nmethods = 1;
+    chol_.cholmod().method[0].ordering = CHOLMOD_NATURAL;
+  }
   chol_.compute(E0);
   if (chol_.info() != Eigen::Success)
     throw ConvergenceError(
@@ -42,7 +97,7 @@ SaddleSolver::SaddleSolver(const SectionOperators& op, const SectionMesh& mesh) 
   B_.middleCols(6, 6) = ds * op.D;
   // Pin-force unknowns scaled by kp: rows -kp U^T w + kp mu = 0, so that mu = U^T w.
   for (int k = 0; k < 4; ++k) B_(pins[k], 12 + k) = -kp;
-  X_ = chol_.solve(B_);
+  X_ = solve_e0(B_);
 
   Eigen::MatrixXd S = -B_.transpose() * X_;
   S.topLeftCorner(6, 6) += op.A;
@@ -69,7 +124,7 @@ void SaddleSolver::solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& g, Eig
   h.topRows(6) = g;
   Eigen::MatrixXd E0f;
   if (f.size() > 0) {
-    E0f = chol_.solve(f);
+    E0f = solve_e0(f);
     h -= X_.transpose() * f;
   }
   const Eigen::MatrixXd y = scale_.asDiagonal() * schur_.solve(scale_.asDiagonal() * h);

@@ -30,7 +30,10 @@ class SaddleSolver {
   void solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& g, Eigen::MatrixXd& w, Eigen::MatrixXd& psi) const;
 
  private:
+  Eigen::MatrixXd solve_e0(const Eigen::MatrixXd& b) const;  // E0^-1 b
+
   int n_ = 0;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm_;  // fill-reducing, or empty
   Eigen::CholmodSupernodalLLT<SparseMatrix> chol_;
   Eigen::MatrixXd B_;  // [R, D, -U], dofs x 16
   Eigen::MatrixXd X_;  // E0^-1 B

@@ -30,7 +30,7 @@ configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/c
 file(GLOB_RECURSE ROTA_LIB_SOURCES CONFIGURE_DEPENDS src/rota/*.cpp)
 add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
 target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-target_include_directories(rota_lib PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(rota_lib PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
                       ${CHOLMOD_LIBRARY})
 target_compile_definitions(rota_lib PUBLIC ROTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -9,7 +9,10 @@ writes, for KIND
   modes   DIR/mode_shapes.png  flap, lag and torsion shapes of the first modes against r, one
                                panel each (from modes.csv and mode_shapes.csv);
   fan     DIR/fan.png          the fan diagram, frequency against rotor speed, with the 1/rev,
-                               2/rev, ... rays (from fan.csv).
+                               2/rev, ... rays (from fan.csv);
+  hover   DIR/deflection.png   as `static`, and DIR/eigenvalues.png: the hover eigenvalues in the
+                               complex plane (real against imaginary part, per rev), labelled,
+                               the unstable half-plane shaded (from eigenvalues.csv).
 The length unit is taken from DIR/result.json when it is there. Exits with status 2 and a
 one-line message on a missing or malformed file.
 """
@@ -196,12 +199,48 @@ def plot_fan(directory):
     return [out]
 
 
-KINDS = {"static": plot_static, "modes": plot_modes, "fan": plot_fan}
+MAX_EIGENVALUES = 12      # lowest-frequency eigenvalues drawn in eigenvalues.png
+
+
+def plot_eigenvalues(directory):
+    path = os.path.join(directory, "eigenvalues.csv")
+    rows = read_table(path, ["label", "real_per_rev", "imag_per_rev"])
+    if not rows:
+        raise InputError(f"{path} has no eigenvalues")
+    rows = rows[:MAX_EIGENVALUES]
+    re = [number(r, "real_per_rev", path, line) for line, r in rows]
+    im = [number(r, "imag_per_rev", path, line) for line, r in rows]
+    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    left = min(min(re), 0.0)
+    right = max(max(re), 0.0)
+    pad = 0.1 * max(right - left, 0.05)
+    ax.axvspan(0.0, right + pad, color="#f4cccc", alpha=0.5, label="unstable (real part > 0)")
+    ax.axvline(0.0, color="0.4", linewidth=0.8)
+    ax.plot(re, im, "o", color="C0")
+    for (line, r), x, y in zip(rows, re, im):
+        ax.annotate(r["label"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=8)
+    ax.set_xlim(left - pad, right + pad)
+    ax.set_ylim(0.0, 1.08 * max(max(im), 1e-3))
+    ax.set_xlabel("real part [per rev]  (damping, < 0 stable)")
+    ax.set_ylabel("imaginary part [per rev]  (frequency)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"Hover eigenvalues, lowest {len(rows)}")
+    out = os.path.join(directory, "eigenvalues.png")
+    save(fig, out)
+    return [out]
+
+
+def plot_hover(directory):
+    return plot_static(directory) + plot_eigenvalues(directory)
+
+
+KINDS = {"static": plot_static, "modes": plot_modes, "fan": plot_fan, "hover": plot_hover}
 
 
 def main(argv):
     if len(argv) != 3 or argv[1] not in KINDS:
-        raise InputError("usage: plot_blade.py static|modes|fan DIR")
+        raise InputError("usage: plot_blade.py static|modes|fan|hover DIR")
     written = KINDS[argv[1]](argv[2])
     print("plot_blade.py: wrote " + ", ".join(written), file=sys.stderr)
 

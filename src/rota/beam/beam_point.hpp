@@ -14,6 +14,7 @@ namespace rota::beam {
 
 struct PointData {
   double x = 0.0;          // distance from the element's inboard node
+  double radius = 0.0;     // undeformed distance from the rotor axis, along the rotating x axis
   double beta = 0.0;       // pretwist
   double tau0 = 0.0;       // pretwist rate
   BeamSection section;

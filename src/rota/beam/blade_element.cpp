@@ -1,5 +1,7 @@
 #include "rota/beam/blade_element.hpp"
 
+#include <cmath>
+
 #include "rota/beam/point_tangents.hpp"
 
 namespace rota::beam {
@@ -27,13 +29,18 @@ Vec3<double> scaled(const Vec3<double>& v, double s) { return {v[0] * s, v[1] * 
 
 ElementVector BladeModel::Element::residual(const ElementVector& q, const ElementVector& qd,
                                             const ElementVector& qdd, const Vec3<double>& omega,
-                                            double load) const {
+                                            double load, const AirContext& air) const {
   ElementVector r = ElementVector::Zero();
   for (size_t g = 0; g < points.size(); ++g) {
     const ShapeMatrix& N = shapes[g];
-    const Locals<double> f = point_forces(to_locals(N * q), to_locals(N * qd), to_locals(N * qdd),
-                                          with_load(points[g], omega, load));
+    const Locals<double> k = to_locals(N * q), kd = to_locals(N * qd), kdd = to_locals(N * qdd);
+    const PointData p = with_load(points[g], omega, load);
+    const Locals<double> f = point_forces(k, kd, kdd, p);
     r.noalias() += weights[g] * N.transpose() * Eigen::Map<const LocalVec>(f.data());
+    if (air.aero) {
+      const Locals<double> fa = aero_point_forces(k, kd, kdd, p, air_at(p, air), *air.aero);
+      r.noalias() += weights[g] * N.transpose() * Eigen::Map<const LocalVec>(fa.data());
+    }
   }
   if (tip_loaded) {
     const Locals<double> f = point_load_forces(to_locals(tip_shape * q), tip_point, scaled(tip_force, load),
@@ -44,11 +51,22 @@ ElementVector BladeModel::Element::residual(const ElementVector& q, const Elemen
 }
 
 ElementTangents BladeModel::Element::tangents(const ElementVector& q, const Vec3<double>& omega, double load,
-                                              bool need_damping_and_mass) const {
+                                              bool need_damping_and_mass, const AirContext& air) const {
   ElementTangents t;
   for (size_t g = 0; g < points.size(); ++g) {
     const ShapeMatrix& N = shapes[g];
-    const PointTangents pt = point_tangents(to_locals(N * q), with_load(points[g], omega, load), need_damping_and_mass);
+    const Locals<double> k = to_locals(N * q);
+    const PointData p = with_load(points[g], omega, load);
+    PointTangents pt = point_tangents(k, p, need_damping_and_mass);
+    if (air.aero) {
+      const AeroTangents at = aero_point_tangents(k, p, air_at(p, air), *air.aero, need_damping_and_mass);
+      pt.f += at.f;
+      pt.K += at.K;
+      if (need_damping_and_mass) {
+        pt.C += at.C;
+        pt.M += at.M;
+      }
+    }
     const double w = weights[g];
     t.r.noalias() += w * N.transpose() * pt.f;
     const Eigen::Matrix<double, kLocals, kElementDofs> KN = pt.K * N;
@@ -72,6 +90,22 @@ ElementTangents BladeModel::Element::tangents(const ElementVector& q, const Vec3
     t.K.noalias() += tip_shape.transpose() * dK * tip_shape;
   }
   return t;
+}
+
+AirAtPoint BladeModel::Element::air_at(const PointData& p, const AirContext& c) const {
+  const aero::Inflow& in = c.inflow;
+  const double OR = c.omega * c.radius, rr = p.radius / c.radius;
+  const double cp = std::cos(in.azimuth), sp = std::sin(in.azimuth), mu = in.advance_ratio;
+  const double lam = in.inflow_ratio * (1.0 + in.kx * rr * cp + in.ky * rr * sp);
+  const double lam_rate = in.inflow_ratio * (-in.kx * rr * sp + in.ky * rr * cp);  // d lambda / d psi
+  // free stream and inflow in the rotating frame, and the rate of those components (psi = Omega t)
+  const Vec3<double> v{OR * mu * cp, -OR * mu * sp, -OR * lam};
+  const Vec3<double> vd{-OR * c.omega * mu * sp, -OR * c.omega * mu * cp, -OR * c.omega * lam_rate};
+  AirAtPoint a;
+  a.velocity = mul(from_rotating, v);
+  a.rate = mul(from_rotating, vd);
+  a.reverse_region = rr + mu * sp < 0.0;
+  return a;
 }
 
 }  // namespace rota::beam

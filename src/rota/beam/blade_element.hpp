@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "rota/beam/aero_point.hpp"
 #include "rota/beam/beam_point.hpp"
 #include "rota/beam/beam_shape.hpp"
 #include "rota/beam/tip_junction.hpp"
@@ -19,12 +20,21 @@ struct ElementTangents {
   ElementMatrix K = ElementMatrix::Zero(), C = ElementMatrix::Zero(), M = ElementMatrix::Zero();
 };
 
+// The air the element moves through (null aero: no airloads), at the current load factor.
+struct AirContext {
+  const aero::AeroInput* aero = nullptr;
+  aero::Inflow inflow;
+  double omega = 0.0;   // rotor speed (scaled by the load factor)
+  double radius = 1.0;  // R
+};
+
 struct BladeModel::Element {
   int index = 0;
   bool tip = false;             // in the swept tip (tip frame)
   double length = 0.0;
   double s0 = 0.0;              // arc length of the inboard node from the blade root
   Mat3<double> frame{};         // T_eb: element <- blade frame
+  Mat3<double> from_rotating{}; // element <- rotating hub frame (includes precone and collective)
   Vec3<double> origin_blade{};  // inboard node from the blade root, blade components
   std::array<int, kElementDofs> full{};  // index of each local dof in the full dof vector
   bool junction = false;        // inboard node given by the junction map
@@ -39,10 +49,12 @@ struct BladeModel::Element {
 
   // Residual for local dofs, their rates and accelerations; `load` scales the applied loads.
   ElementVector residual(const ElementVector& q, const ElementVector& qd, const ElementVector& qdd,
-                         const Vec3<double>& omega, double load) const;
+                         const Vec3<double>& omega, double load, const AirContext& air = {}) const;
   // Residual and dR/dq, dR/dq_dot, dR/dq_ddot at rest (q_dot = q_ddot = 0).
   ElementTangents tangents(const ElementVector& q, const Vec3<double>& omega, double load,
-                           bool need_damping_and_mass) const;
+                           bool need_damping_and_mass, const AirContext& air = {}) const;
+  // The air at Gauss point g (or at the tip point when g < 0).
+  AirAtPoint air_at(const PointData& p, const AirContext& air) const;
 };
 
 }  // namespace rota::beam

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rota/aero/airfoil.hpp"
 #include "rota/beam/beam_section.hpp"
 
 namespace rota::beam {
@@ -71,6 +72,7 @@ struct StructuralCase {
   RotorInput rotor;
   BladeInput blade;
   LoadInput loads;
+  aero::AeroInput aero;  // disabled: no airloads (structural analyses)
 };
 
 }  // namespace rota::beam

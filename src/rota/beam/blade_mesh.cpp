@@ -89,6 +89,7 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
     el.length = el.tip ? Lt / Nt : Ls / Ns;
     el.s0 = el.tip ? Ls + (e - Ns) * el.length : e * el.length;
     el.frame = el.tip ? Ttip : I3;
+    el.from_rotating = mul(el.frame, Tbr);
     if (!el.tip) {
       el.origin_blade = {el.s0, 0.0, 0.0};
     } else {
@@ -122,6 +123,9 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
       if (warping && p.section.warping_shear <= 0.0) p.section.warping_shear = p.section.stiffness(3, 3);
       p.origin = origin;
       p.force = force;
+      // undeformed position along the rotating x axis (radial station of the inflow)
+      const Vec3<double> pos_rot = mul(transpose(el.from_rotating), Vec3<double>{origin[0] + p.x, origin[1], origin[2]});
+      p.radius = pos_rot[0];
       return p;
     };
     for (size_t g = 0; g < gr.points.size(); ++g) {

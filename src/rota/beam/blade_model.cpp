@@ -6,6 +6,7 @@
 
 #include "rota/beam/blade_element.hpp"
 #include "rota/beam/blade_mesh.hpp"
+#include "rota/core/dual.hpp"
 
 namespace rota::beam {
 
@@ -71,10 +72,11 @@ Eigen::VectorXd BladeModel::residual(const Eigen::VectorXd& q, const Eigen::Vect
   const Eigen::VectorXd Q = dofs_.expand(q), Qd = dofs_.expand(qd), Qdd = dofs_.expand(qdd);
   Eigen::VectorXd Rfull = Eigen::VectorXd::Zero(dofs_.full_count);
   const Vec3<double> om0 = dofs_.omega_blade;
+  const AirContext air = air_context(true);
   for (const Element& e : elements_) {
     const LocalState s = gather(e, Q, Qd, Qdd);
     const Vec3<double> om = mul(e.frame, scaled_omega(om0));
-    ElementVector r = e.residual(s.q, s.qd, s.qdd, om, load_factor_);
+    ElementVector r = e.residual(s.q, s.qd, s.qdd, om, load_factor_, air);
     if (e.junction) r.head<kNodeDofs>() = s.jacobian.transpose() * r.head<kNodeDofs>();
     for (int i = 0; i < kElementDofs; ++i) Rfull(e.full[i]) += r(i);
   }
@@ -93,17 +95,28 @@ Vec3<double> BladeModel::scaled_omega(const Vec3<double>& om) const {
   return {om[0] * s, om[1] * s, om[2] * s};
 }
 
-Tangents BladeModel::assemble(const Eigen::VectorXd& q, bool all) const {
+AirContext BladeModel::air_context(bool with_airloads) const {
+  AirContext c;
+  if (!with_airloads || !case_.aero.enabled) return c;
+  c.aero = &case_.aero;
+  c.inflow = inflow_;
+  c.omega = omega_ * std::sqrt(load_factor_);
+  c.radius = case_.rotor.radius;
+  return c;
+}
+
+Tangents BladeModel::assemble(const Eigen::VectorXd& q, bool all, bool with_airloads) const {
   const Eigen::VectorXd Q = dofs_.expand(q);
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(Q.size());
   const int nf = dofs_.full_count;
+  const AirContext air = air_context(with_airloads);
   Tangents full;
   full.K = Eigen::MatrixXd::Zero(nf, nf);
   if (all) full.C = full.M = Eigen::MatrixXd::Zero(nf, nf);
   for (const Element& e : elements_) {
     const LocalState s = gather(e, Q, z, z);
     const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
-    ElementTangents t = e.tangents(s.q, om, load_factor_, all);
+    ElementTangents t = e.tangents(s.q, om, load_factor_, all, air);
     if (e.junction) {
       // K_in = L^T K L + sum_i r_i d2(local_i)/d(in)^2 ; C, M: L^T (.) L (at rest)
       Eigen::Matrix<double, kElementDofs, kElementDofs> L = Eigen::Matrix<double, kElementDofs, kElementDofs>::Identity();
@@ -149,8 +162,60 @@ Tangents BladeModel::assemble(const Eigen::VectorXd& q, bool all) const {
   return red;
 }
 
-Tangents BladeModel::tangents(const Eigen::VectorXd& q) const { return assemble(q, true); }
-Eigen::MatrixXd BladeModel::stiffness(const Eigen::VectorXd& q) const { return assemble(q, false).K; }
+Tangents BladeModel::tangents(const Eigen::VectorXd& q, bool with_airloads) const {
+  return assemble(q, true, with_airloads);
+}
+Eigen::MatrixXd BladeModel::stiffness(const Eigen::VectorXd& q) const { return assemble(q, false, true).K; }
+
+AirloadResultant BladeModel::airload_resultant(const Eigen::VectorXd& q, bool gradient) const {
+  AirloadResultant out;
+  const AirContext air = air_context(true);
+  if (!air.aero) return out;
+  using D = Dual<double, int(kAeroIdx.size())>;
+  const Eigen::VectorXd Q = dofs_.expand(q);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(Q.size());
+  Eigen::MatrixXd G_full;
+  if (gradient) G_full = Eigen::MatrixXd::Zero(3, dofs_.full_count);
+  const Locals<D> rest = [] { Locals<D> r; r.fill(D(0.0)); return r; }();
+  for (const Element& e : elements_) {
+    const LocalState s = gather(e, Q, z, z);
+    const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
+    const Mat3<double> to_rot = transpose(e.from_rotating);
+    Eigen::Matrix<double, 3, kElementDofs> Ge = Eigen::Matrix<double, 3, kElementDofs>::Zero();
+    for (size_t g = 0; g < e.points.size(); ++g) {
+      PointData p = e.points[g];
+      p.omega = om;
+      const Eigen::Matrix<double, kLocals, 1> kv = e.shapes[g] * s.q;
+      Locals<D> k;
+      for (int i = 0; i < kLocals; ++i) k[i] = D(kv(i));
+      for (int j = 0; j < int(kAeroIdx.size()); ++j) k[kAeroIdx[j]].d[j] = 1.0;
+      const PointAirloads<D> r = point_airloads(k, rest, rest, p, e.air_at(p, air), *air.aero);
+      const double w = e.weights[g];
+      Vec3<double> F{r.force[0].v, r.force[1].v, r.force[2].v}, Mo{r.moment[0].v, r.moment[1].v, r.moment[2].v};
+      const Vec3<double> pos{p.origin[0] + p.x + kv(kLu), p.origin[1] + kv(kLv), p.origin[2] + kv(kLw)};
+      const Vec3<double> arm{pos[1] * F[2] - pos[2] * F[1], pos[2] * F[0] - pos[0] * F[2], pos[0] * F[1] - pos[1] * F[0]};
+      const Vec3<double> Fr = mul(to_rot, F), Mr = mul(to_rot, Vec3<double>{Mo[0] + arm[0], Mo[1] + arm[1], Mo[2] + arm[2]});
+      for (int c = 0; c < 3; ++c) {
+        out.force(c) += w * Fr[c];
+        out.moment(c) += w * Mr[c];
+      }
+      if (!gradient) continue;
+      Eigen::Matrix<double, 3, kLocals> dF = Eigen::Matrix<double, 3, kLocals>::Zero();
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < int(kAeroIdx.size()); ++j)
+          for (int i = 0; i < 3; ++i) dF(c, kAeroIdx[j]) += to_rot[c][i] * r.force[i].d[j];
+      Ge.noalias() += w * dF * e.shapes[g];
+    }
+    if (!gradient) continue;
+    if (e.junction) Ge.leftCols<kNodeDofs>() = Ge.leftCols<kNodeDofs>() * s.jacobian;
+    for (int i = 0; i < kElementDofs; ++i) G_full.col(e.full[i]) += Ge.col(i);
+  }
+  if (gradient) {
+    out.force_gradient.resize(3, dofs_.free_count);
+    for (int c = 0; c < 3; ++c) out.force_gradient.row(c) = dofs_.reduce(Eigen::VectorXd(G_full.row(c).transpose())).transpose();
+  }
+  return out;
+}
 
 std::vector<NodeDeflection> BladeModel::deflections(const Eigen::VectorXd& q) const {
   const Eigen::VectorXd Q = dofs_.expand(q);

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "rota/aero/airfoil.hpp"
 #include "rota/beam/blade_input.hpp"
 #include "rota/beam/dof_map.hpp"
 
@@ -13,6 +14,16 @@ namespace rota::beam {
 
 struct Tangents {
   Eigen::MatrixXd K, C, M;  // dR/dq, dR/dq_dot, dR/dq_ddot
+};
+
+struct AirContext;
+
+// The airloads of one blade summed to the hub centre, rotating hub frame components (x outboard
+// at psi, y toward the leading edge, z up along the shaft), per blade.
+struct AirloadResultant {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the hub centre
+  Eigen::MatrixXd force_gradient;                    // d force / d q (3 x dofs), when asked
 };
 
 // Deflection of one node of the mesh (blade frame translations; slopes and twist in the frame of
@@ -34,13 +45,20 @@ class BladeModel {
   const StructuralCase& input() const { return case_; }
   // Scales the applied loads and the rotational speed squared together (load stepping): 0..1.
   void set_load_factor(double f) { load_factor_ = f; }
+  // The air the blade moves through (used only when the case has aerodynamics).
+  void set_inflow(const aero::Inflow& in) { inflow_ = in; }
+  const aero::Inflow& inflow() const { return inflow_; }
+  bool has_airloads() const { return case_.aero.enabled; }
 
   // R(q, q_dot, q_ddot): generalized forces of inertia + elasticity - applied loads, global dofs.
   Eigen::VectorXd residual(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                            const Eigen::VectorXd& qdd) const;
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const;  // static: q_dot = q_ddot = 0
-  Tangents tangents(const Eigen::VectorXd& q) const;         // about q, at rest in the rotating frame
+  // About q, at rest in the rotating frame; with_airloads false: the structure alone.
+  Tangents tangents(const Eigen::VectorXd& q, bool with_airloads = true) const;
   Eigen::MatrixXd stiffness(const Eigen::VectorXd& q) const; // dR/dq only (Newton)
+  // The airloads at rest at q summed to the hub (with their force gradient when asked).
+  AirloadResultant airload_resultant(const Eigen::VectorXd& q, bool gradient = false) const;
 
   // Node deflections and which field each dof belongs to (for labels and participation).
   std::vector<NodeDeflection> deflections(const Eigen::VectorXd& q) const;
@@ -58,11 +76,13 @@ class BladeModel {
 
  private:
   void build_mesh();
-  Tangents assemble(const Eigen::VectorXd& q, bool all) const;
+  Tangents assemble(const Eigen::VectorXd& q, bool all, bool with_airloads) const;
+  AirContext air_context(bool with_airloads) const;
   Vec3<double> scaled_omega(const Vec3<double>& om) const;
   StructuralCase case_;
   double omega_ = 0.0;
   double load_factor_ = 1.0;
+  aero::Inflow inflow_;
   int n_free_ = 0;
   std::vector<Element> elements_;
   std::vector<Field> dof_field_;

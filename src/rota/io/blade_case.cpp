@@ -342,7 +342,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   if (!c.root.IsMap()) return std::nullopt;
   const Fields root(c.root, "case", "", c.file);
   if (!root.has("blade")) {
-    for (const char* k : {"rotor", "loads", "modes"}) {
+    for (const char* k : {"rotor", "loads", "modes", "aero", "hover", "stability"}) {
       if (root.has(k)) root.fail(k, "is given without a `blade`; it only applies to a blade");
     }
     return std::nullopt;
@@ -380,6 +380,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   s.modes.count = modes.integer("count");
   if (s.modes.count > kMaxModes) modes.fail("count", fmt::format("is {}; at most {} allowed", s.modes.count, kMaxModes));
   s.modes.gyroscopic = modes.boolean("gyroscopic");
+  s.aero = read_aero_specs(root, c.file, s.rotor.collective_deg);
   return s;
 }
 
@@ -435,5 +436,15 @@ BladeSpec required_blade(const Case& c) {
 }
 
 beam::StructuralCase structural_case(const Case& c) { return structural_case(c, required_blade(c)); }
+
+beam::StructuralCase aeroelastic_case(const Case& c, const BladeSpec& spec) {
+  if (!spec.aero.aero)
+    throw InputError(location(c.root, c.file),
+                     "the case has no `aero`: the aeroelastic analyses (hover) need the blade's chord, "
+                     "air density and airfoil (see docs/user-guide.md)");
+  beam::StructuralCase out = structural_case(c, spec);
+  enable_aero(out, *spec.aero.aero);
+  return out;
+}
 
 }  // namespace rota::io

@@ -10,6 +10,7 @@
 #include "rota/analysis/free_vibration.hpp"
 #include "rota/analysis/uniform_blade.hpp"
 #include "rota/beam/blade_input.hpp"
+#include "rota/io/aero_case.hpp"
 #include "rota/io/case_file.hpp"
 
 namespace rota::io {
@@ -34,6 +35,7 @@ struct BladeSpec {
   std::optional<analysis::UniformTarget> uniform;
   beam::LoadInput loads;
   analysis::ModesOptions modes;      // `modes:` of the case
+  AeroSpecs aero;                    // `aero`, `hover`, `stability` of the case
 };
 
 // Default polar mass radius of gyration of a `uniform` blade, as a fraction of the radius
@@ -55,5 +57,8 @@ BladeSpec required_blade(const Case& c);
 // when the case has no blade, and ConvergenceError when a uniform blade cannot be tuned.
 beam::StructuralCase structural_case(const Case& c);
 beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec);
+// The structural case with the airloads enabled; InputError (at the top of the file) when the
+// case has no `aero`.
+beam::StructuralCase aeroelastic_case(const Case& c, const BladeSpec& spec);
 
 }  // namespace rota::io

@@ -97,9 +97,19 @@ std::vector<ObjectSchema> build() {
                       T::map, "loads"),
                 items(opt("modes", T::map, Json::object(), C::none,
                           "settings of the free-vibration analysis; every key has a default"),
-                      T::map, "modes")},
+                      T::map, "modes"),
+                items(derived("aero", T::map, "none", C::none,
+                              "the blade's aerodynamics (required by `rota hover`)"),
+                      T::map, "aero"),
+                items(opt("hover", T::map, Json::object(), C::none,
+                          "the hover condition of `rota hover`: collective or thrust, inflow"),
+                      T::map, "hover"),
+                items(opt("stability", T::map, Json::object(), C::none,
+                          "settings of the aeroelastic stability analysis; every key has a default"),
+                      T::map, "stability")},
                "A case needs `sections`, a `blade`, or both; `materials` is needed by the sections. "
-               "`rotor` is required with `blade`; `rotor`, `loads` and `modes` need a `blade`."});
+               "`rotor` is required with `blade`; `rotor`, `loads`, `modes`, `aero`, `hover` and "
+               "`stability` need a `blade`; `hover` and `stability` need `aero`."});
   s.push_back({"isotropic material", "A material with key `E` is isotropic.",
                {req("E", T::number, C::positive, "Young's modulus [F/L^2]"),
                 derived("nu", T::number, "from E and G: E/(2G) - 1", C::poisson,
@@ -426,6 +436,54 @@ std::vector<ObjectSchema> build() {
                ""});
   s.push_back({"distributed loads", "A force per unit length, uniform along the blade.",
                {vec3("force", "force per length [f1, f2, f3] [F/L]")}, ""});
+  s.push_back({"aero", "Key `aero` of the case: quasi-steady strip theory (Greenberg) along the whole blade.",
+               {derived("chord", T::number, "from `solidity`", C::positive, "blade chord c [L]"),
+                derived("solidity", T::number, "from `chord`", C::positive,
+                        "rotor solidity sigma = N_b c / (pi R), instead of `chord`"),
+                derived("air_density", T::number, "from `lock_number`", C::positive, "air density rho [M/L^3]"),
+                derived("lock_number", T::number, "from `air_density`", C::positive,
+                        "Lock number gamma = rho a c R^4 / I_b (I_b = int m r^2 dr), instead of `air_density`"),
+                opt("lift_slope", T::number, 2.0 * M_PI, C::positive, "lift-curve slope a, per radian"),
+                opt("drag_coefficient", T::number, 0.01, C::non_negative, "profile drag coefficient C_d0"),
+                opt("moment_coefficient", T::number, 0.0, C::none,
+                    "moment coefficient C_m0 about the aerodynamic centre, nose up"),
+                opt("ac_offset", T::number, 0.0, C::none,
+                    "aerodynamic centre ahead of the elastic axis x_A [L]"),
+                one_of(opt("reverse_flow", T::string, "pointwise", C::one_of,
+                           "reverse-flow region: where U_eta < 0 (`pointwise`) or the circle "
+                           "r/R + mu sin(psi) < 0 (`circle`)"),
+                       {"pointwise", "circle"}),
+                opt("apparent_mass", T::boolean, true, C::none, "include the non-circulatory lift and moment")},
+               "Give exactly one of `chord` and `solidity`, and exactly one of `air_density` and "
+               "`lock_number`."});
+  s.push_back({"hover", "Key `hover` of the case: the condition `rota hover` analyses.",
+               {derived("collective_deg", T::number, "rotor.collective_deg", C::none,
+                        "collective pitch at the blade root [deg]"),
+                derived("ct_over_sigma", T::number, "none", C::none,
+                        "thrust target C_T / sigma: the collective is trimmed to it"),
+                one_of(opt("inflow", T::string, "momentum", C::one_of,
+                           "uniform inflow from momentum theory (`momentum`, solved with the "
+                           "equilibrium), `prescribed` (`inflow_ratio`), or `linear` (Drees; "
+                           "uniform in hover)"),
+                       {"momentum", "prescribed", "linear"}),
+                derived("inflow_ratio", T::number, "none", C::none,
+                        "prescribed inflow ratio lambda = v / (Omega R), positive down"),
+                opt("max_iterations", T::integer, 40, C::at_least_one, "coupled Newton iterations")},
+               "Give at most one of `collective_deg` and `ct_over_sigma`; `inflow_ratio` is given "
+               "exactly when `inflow: prescribed`."});
+  s.push_back({"stability", "Key `stability` of the case: the linearized aeroelastic eigenproblem.",
+               {one_of(opt("method", T::string, "full", C::one_of,
+                           "`full` finite-element system or `modal` basis of rotating modes"),
+                       {"full", "modal"}),
+                opt("modes", T::integer, 6, C::at_least_one, "modal: rotating modes in the basis"),
+                one_of(opt("axial", T::string, "kept", C::one_of,
+                           "axial dofs `kept` as dynamic dofs, or by `substitution` (quasi-static)"),
+                       {"kept", "substitution"}),
+                opt("axial_modes", T::integer, 0, C::non_negative,
+                    "modal: axial modes added to the basis (\"axial mode used\")"),
+                opt("structural_damping", T::number, 0.0, C::non_negative,
+                    "modal: viscous structural damping of every mode, fraction of critical")},
+               ""});
   s.push_back({"modes", "Key `modes` of the case: the free-vibration analysis.",
                {opt("count", T::integer, 10, C::at_least_one,
                     "number of modes (`rota modes --count` overrides it; at most 200)"),

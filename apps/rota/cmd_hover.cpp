@@ -1,0 +1,75 @@
+// `rota hover`: the coupled aeroelastic equilibrium of the blade in hover and its stability.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "cmd_common.hpp"
+#include "rota/analysis/hover_analysis.hpp"
+#include "rota/io/hover_output.hpp"
+#include "rota/io/plots.hpp"
+#include "rota/io/section_output.hpp"
+
+namespace rota::app {
+namespace {
+
+constexpr std::size_t kPrintedEigenvalues = 12;
+
+void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
+  print_blade_header("Hover", run);
+  const analysis::HoverResult& e = h.equilibrium;
+  const io::UnitLabels u = io::unit_labels(run.c.units);
+  std::cout << fmt::format("Rotor: solidity {:.4f}, Lock number {:.3f}, c/R {:.4f}\n", e.rotor.solidity,
+                           e.rotor.lock_number, e.rotor.chord_over_radius);
+  std::cout << fmt::format("Trim: collective {:.4f} deg, C_T {:.5e}, C_T/sigma {:.5f}, C_Q {:.5e}, inflow {:.5f}\n",
+                           e.collective_deg, e.thrust_coefficient, e.ct_over_sigma, e.torque_coefficient, e.inflow);
+  const beam::NodeDeflection& t = e.equilibrium.tip;
+  std::cout << fmt::format("Tip: u1 = {:.5g} {}, u2 = {:.5g} {}, u3 = {:.5g} {}, twist = {:.5g} rad "
+                           "({} Newton iterations, {} coupled)\n\n",
+                           t.u1, u.length, t.u2, u.length, t.u3, u.length, t.twist, e.equilibrium.iterations,
+                           e.coupled_iterations);
+  const auto& ev = h.stability.eigenvalues;
+  std::cout << fmt::format("Stability ({} system, {} {}): eigenvalues per rev, least frequency first\n",
+                           h.stability.method, h.stability.basis, h.stability.method == "full" ? "dofs" : "modes");
+  std::cout << fmt::format("{:>5} {:>6} {:>12} {:>12} {:>10} {:>8} {:>8} {:>8} {:>8}\n", "index", "label", "real",
+                           "imag", "zeta", "flap", "lag", "torsion", "axial");
+  for (std::size_t i = 0; i < ev.size() && i < kPrintedEigenvalues; ++i) {
+    const analysis::Participation& p = ev[i].participation;
+    std::cout << fmt::format("{:>5} {:>6} {:>12.5f} {:>12.5f} {:>10.5f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}{}\n", i + 1,
+                             ev[i].label, ev[i].s.real(), ev[i].s.imag(), ev[i].damping_ratio, p.flap, p.lag,
+                             p.torsion, p.axial,
+                             ev[i].s.real() > h.stability.neutral_tolerance ? "  UNSTABLE" : "");
+  }
+  if (ev.size() > kPrintedEigenvalues)
+    std::cout << fmt::format("({} more in result.json / eigenvalues.csv)\n", ev.size() - kPrintedEigenvalues);
+  std::cout << (h.stability.stable() ? "\nThe blade is stable.\n" : "\nThe blade is UNSTABLE (a real part > 0).\n");
+}
+
+}  // namespace
+
+int run_hover(const BladeOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BladeRun run = read_blade_run(o.case_file);
+  run.structure = io::aeroelastic_case(run.c, run.spec);
+  const std::filesystem::path dir = o.out_dir;
+  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+
+  spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
+                                                                        analysis::StabilityMethod::full ? "full" : "modal");
+  const analysis::HoverAnalysis h =
+      analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
+
+  const io::Json doc = result_document("hover", run, seconds_since(t0), io::hover_result_json(h));
+  if (!o.json) print_hover(run, h);
+  if (!o.out_dir.empty()) {
+    io::write_hover_csvs(dir, h);
+    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    if (o.plots) io::draw_blade_plots(dir, "hover");
+    spdlog::info("results written to {}", dir.string());
+  }
+  if (o.json) std::cout << doc.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace rota::app

@@ -1,0 +1,176 @@
+#include "rota/analysis/aeroelastic_stability.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "rota/analysis/mode_labels.hpp"
+#include "rota/core/error.hpp"
+
+namespace rota::analysis {
+namespace {
+
+// The dynamic dofs d and the quasi-static ones s (axial under substitution, and massless dofs,
+// whose equations carry no inertia or damping), with x_s = S x_d from the s rows of K x = 0.
+struct Condensation {
+  std::vector<int> d, s;
+  Eigen::MatrixXd T;  // n x |d|: x = T x_d
+  bool identity() const { return s.empty(); }
+};
+
+Condensation condensation(const beam::BladeModel& model, const beam::Tangents& t, bool substitute_axial) {
+  const int n = int(t.K.rows());
+  const double mmax = t.M.diagonal().cwiseAbs().maxCoeff();
+  Condensation c;
+  for (int i = 0; i < n; ++i) {
+    const bool axial = substitute_axial && model.dof_fields()[i] == beam::DofField::axial;
+    const bool massless = t.M.row(i).cwiseAbs().maxCoeff() <= 1e-14 * mmax && t.C.row(i).cwiseAbs().maxCoeff() == 0.0 &&
+                          t.C.col(i).cwiseAbs().maxCoeff() == 0.0;
+    (axial || massless ? c.s : c.d).push_back(i);
+  }
+  c.T = Eigen::MatrixXd::Zero(n, c.d.size());
+  for (std::size_t j = 0; j < c.d.size(); ++j) c.T(c.d[j], j) = 1.0;
+  if (c.s.empty()) return c;
+  Eigen::MatrixXd Kss(c.s.size(), c.s.size()), Ksd(c.s.size(), c.d.size());
+  for (std::size_t a = 0; a < c.s.size(); ++a) {
+    for (std::size_t b = 0; b < c.s.size(); ++b) Kss(a, b) = t.K(c.s[a], c.s[b]);
+    for (std::size_t b = 0; b < c.d.size(); ++b) Ksd(a, b) = t.K(c.s[a], c.d[b]);
+  }
+  const Eigen::MatrixXd S = -Kss.partialPivLu().solve(Ksd);
+  for (std::size_t a = 0; a < c.s.size(); ++a) c.T.row(c.s[a]) = S.row(a);
+  return c;
+}
+
+Eigen::MatrixXd rows(const Eigen::MatrixXd& A, const std::vector<int>& r) {
+  Eigen::MatrixXd out(r.size(), A.cols());
+  for (std::size_t i = 0; i < r.size(); ++i) out.row(i) = A.row(r[i]);
+  return out;
+}
+
+struct Basis {
+  Eigen::MatrixXd left, right;  // reduced X = left X right
+  Eigen::VectorXd omega;        // modal: structural frequency of each basis vector (rad/s)
+};
+
+// The structural rotating modes (no airloads) on the condensed system, lowest first.
+Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const Condensation& c,
+                  const StabilityOptions& o) {
+  Basis b;
+  Eigen::MatrixXd Phi;
+  if (c.identity()) {
+    ModesOptions mo;
+    mo.count = o.modes;
+    mo.gyroscopic = false;
+    const std::vector<Mode> modes = modes_from_tangents(model, ts, mo);
+    Phi.resize(ts.K.rows(), modes.size());
+    b.omega.resize(modes.size());
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      Phi.col(i) = modes[i].shape;
+      b.omega(i) = 2.0 * M_PI * modes[i].frequency_hz;
+    }
+  } else {
+    const Eigen::MatrixXd Kg = c.T.transpose() * ts.K * c.T, Mg = c.T.transpose() * ts.M * c.T;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Kg + Kg.transpose()), 0.5 * (Mg + Mg.transpose()));
+    if (es.info() != Eigen::Success)
+      throw ConvergenceError("stability: the structural modes of the condensed blade could not be computed");
+    const int k = std::min<int>(o.modes, int(Kg.rows()));
+    Phi = c.T * es.eigenvectors().leftCols(k);
+    b.omega = es.eigenvalues().head(k).cwiseMax(0.0).cwiseSqrt();
+  }
+  if (o.axial_modes > 0) {  // "axial mode used": the lowest axial modes of the full structure
+    ModesOptions mo;
+    mo.count = std::min<int>(int(ts.K.rows()), o.modes + 4 * o.axial_modes + 20);
+    mo.gyroscopic = false;
+    const std::vector<Mode> all = modes_from_tangents(model, ts, mo);
+    int added = 0;
+    for (const Mode& m : all) {
+      if (added == o.axial_modes) break;
+      if (m.label.back() != 'A') continue;
+      Phi.conservativeResize(Eigen::NoChange, Phi.cols() + 1);
+      Phi.col(Phi.cols() - 1) = m.shape;
+      b.omega.conservativeResize(b.omega.size() + 1);
+      b.omega(b.omega.size() - 1) = 2.0 * M_PI * m.frequency_hz;
+      ++added;
+    }
+    b.left = Phi.transpose();  // a dynamic axial mode: the full equations, projected
+    b.right = Phi;
+    return b;
+  }
+  b.right = Phi;
+  // substitution into the dynamic dofs' equations: rows d, then the modes' d part
+  Eigen::MatrixXd Pd = Eigen::MatrixXd::Zero(c.d.size(), ts.K.rows());
+  for (std::size_t j = 0; j < c.d.size(); ++j) Pd(j, c.d[j]) = 1.0;
+  b.left = rows(Phi, c.d).transpose() * Pd;
+  return b;
+}
+
+}  // namespace
+
+bool StabilityResult::stable() const {
+  return std::all_of(eigenvalues.begin(), eigenvalues.end(),
+                     [&](const Eigenvalue& e) { return e.s.real() <= neutral_tolerance; });
+}
+
+StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen::VectorXd& q,
+                                      const StabilityOptions& o) {
+  const double Om = model.omega();
+  if (Om <= 0.0) throw ConvergenceError("stability: the rotor does not turn (rpm = 0); eigenvalues per rev are undefined");
+  const beam::Tangents t = model.tangents(q, true);
+  const Condensation c = condensation(model, t, o.axial == AxialTreatment::substitution);
+  const int n = int(t.K.rows());
+
+  StabilityResult out;
+  Basis b;
+  if (o.method == StabilityMethod::full) {
+    Eigen::MatrixXd Pd = Eigen::MatrixXd::Zero(c.d.size(), n);
+    for (std::size_t j = 0; j < c.d.size(); ++j) Pd(j, c.d[j]) = 1.0;
+    b.left = Pd;
+    b.right = c.T;
+    out.method = "full";
+  } else {
+    b = modal_basis(model, model.tangents(q, false), c, o);
+    out.method = "modal";
+  }
+  const Eigen::MatrixXd Kr = b.left * t.K * b.right, Mr = b.left * t.M * b.right;
+  Eigen::MatrixXd Cr = b.left * t.C * b.right;
+  if (o.method == StabilityMethod::modal && o.structural_damping > 0)
+    for (int i = 0; i < Cr.rows(); ++i) Cr(i, i) += 2.0 * o.structural_damping * b.omega(i) * Mr(i, i);
+  const int nb = int(Kr.rows());
+  out.basis = nb;
+
+  // first-order form in time scaled by Omega: eigenvalues come out per rev
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Mr);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
+  A.topRightCorner(nb, nb).setIdentity();
+  A.bottomLeftCorner(nb, nb) = -lu.solve(Kr) / (Om * Om);
+  A.bottomRightCorner(nb, nb) = -lu.solve(Cr) / Om;
+  if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  out.neutral_tolerance = 1e-13 * A.cwiseAbs().colwise().sum().maxCoeff();
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+  if (es.info() != Eigen::Success) throw ConvergenceError("stability: the eigenvalue solver did not converge");
+
+  for (int i = 0; i < 2 * nb; ++i) {
+    const std::complex<double> s = es.eigenvalues()(i);
+    if (s.imag() < 0.0) continue;  // one of each pair
+    Eigenvalue e;
+    e.s = s;
+    e.frequency_hz = s.imag() * Om / (2.0 * M_PI);
+    e.damping_ratio = std::abs(s) > 0 ? -s.real() / std::abs(s) : 0.0;
+    Eigen::VectorXcd x = b.right.cast<std::complex<double>>() * es.eigenvectors().col(i).head(nb);
+    Eigen::Index k;
+    x.cwiseAbs().maxCoeff(&k);
+    if (std::abs(x(k)) > 0) x /= x(k);  // largest dof real and 1
+    e.participation = participation(model, t.M, x);
+    e.shape = std::move(x);
+    out.eigenvalues.push_back(std::move(e));
+  }
+  std::sort(out.eigenvalues.begin(), out.eigenvalues.end(),
+            [](const Eigenvalue& a, const Eigenvalue& b) { return std::abs(a.s) < std::abs(b.s); });
+  std::vector<char> letters;
+  for (const Eigenvalue& e : out.eigenvalues) letters.push_back(dominant_field(e.participation));
+  const std::vector<std::string> labels = numbered_labels(letters);
+  for (std::size_t i = 0; i < labels.size(); ++i) out.eigenvalues[i].label = labels[i];
+  return out;
+}
+
+}  // namespace rota::analysis

@@ -1,0 +1,177 @@
+#include "rota/analysis/hover_equilibrium.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "rota/aero/inflow.hpp"
+#include "rota/beam/blade_mesh.hpp"
+#include "rota/core/error.hpp"
+
+namespace rota::analysis {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+beam::BladeModel model_at(const beam::StructuralCase& c, double collective_deg, double inflow) {
+  beam::StructuralCase cc = c;
+  cc.rotor.collective_deg = collective_deg;
+  beam::BladeModel m(cc);
+  aero::Inflow in;
+  in.inflow_ratio = inflow;
+  m.set_inflow(in);
+  return m;
+}
+
+// The coupled state: blade dofs, then the inflow and the collective when they are unknowns.
+struct Unknowns {
+  bool inflow = false, collective = false;
+  int extra() const { return int(inflow) + int(collective); }
+};
+
+struct Equations {
+  Eigen::VectorXd R;      // structure + airloads
+  double ct = 0.0;        // thrust coefficient
+  Eigen::RowVectorXd dct;  // d C_T / d q
+};
+
+Equations evaluate(const beam::BladeModel& m, const Eigen::VectorXd& q, bool gradient) {
+  const double k = thrust_coefficient_per_force(m);
+  const beam::AirloadResultant a = m.airload_resultant(q, gradient);
+  Equations e;
+  e.R = m.residual(q);
+  e.ct = k * a.force.z();
+  if (gradient) e.dct = k * a.force_gradient.row(2);
+  return e;
+}
+
+}  // namespace
+
+double rigid_blade_collective_deg(const beam::StructuralCase& c, double target, double sigma) {
+  const double a = c.aero.airfoil.lift_slope;
+  const double lam = std::sqrt(std::max(target * sigma, 0.0) / 2.0);
+  const double theta75 = 3.0 * (2.0 * target / a + lam / 2.0);
+  const double r75 = 0.75 * c.rotor.radius;
+  return theta75 / kDeg - beam::pretwist_at(c.blade.pretwist, r75).first / kDeg;
+}
+
+HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& o) {
+  HoverResult out;
+  const Unknowns u{o.inflow != InflowModel::prescribed, o.ct_over_sigma.has_value()};
+  const double sigma = rotor_parameters(beam::BladeModel(c)).solidity;
+  const double a = c.aero.airfoil.lift_slope;
+  double theta = o.collective_deg ? *o.collective_deg
+                 : o.ct_over_sigma ? rigid_blade_collective_deg(c, *o.ct_over_sigma, sigma)
+                                   : c.rotor.collective_deg;
+  // starting inflow: momentum theory with the rigid-blade thrust of the pitch at 0.75 R
+  double lam = o.prescribed_inflow;
+  if (u.inflow) {
+    const double th75 = theta * kDeg + beam::pretwist_at(c.blade.pretwist, 0.75 * c.rotor.radius).first;
+    // 2 lambda^2 = sigma (a / 2)(theta_75 / 3 - lambda / 2), odd in the pitch
+    const double k = sigma * a / 4.0, th = std::abs(th75);
+    lam = std::copysign((-k + std::sqrt(k * k + 16.0 * k * th / 3.0)) / 4.0, th75);
+  }
+
+  beam::BladeModel model = model_at(c, theta, lam);
+  StaticResult first = solve_static(model, o.static_options);
+  Eigen::VectorXd q = first.q;
+  const int n = model.dofs(), m = u.extra();
+  const double force_scale = std::max(model.residual(Eigen::VectorXd::Zero(n)).norm(), 1e-300);
+  const double h_lam = 1e-6, h_theta = 1e-4;  // finite-difference steps of the two scalar unknowns
+
+  std::vector<double> history = first.residual_history;
+  for (int it = 0;; ++it) {
+    const Equations e = evaluate(model, q, true);
+    const double g_lam = u.inflow ? 2.0 * lam * std::abs(lam) - e.ct : 0.0;
+    const double g_th = u.collective ? e.ct / sigma - *o.ct_over_sigma : 0.0;
+    const double rnorm = e.R.norm();
+    history.push_back(rnorm);
+    if (rnorm <= o.tolerance * force_scale && std::abs(g_lam) <= 1e-12 && std::abs(g_th) <= 1e-11) {
+      out.coupled_iterations = it;
+      out.thrust_coefficient = e.ct;
+      break;
+    }
+    if (it >= o.max_iterations || !std::isfinite(rnorm))
+      throw ConvergenceError(fmt::format(
+          "hover: no aeroelastic equilibrium after {} coupled Newton iterations (|R| = {:.3e} of {:.3e}, "
+          "momentum-inflow error {:.3e}, thrust error {:.3e}); try a smaller collective or thrust",
+          it, rnorm, force_scale, g_lam, g_th));
+
+    // Jacobian: K and dC_T/dq exact (automatic differentiation); the inflow and collective
+    // columns by central differences (each a residual pair; the collective moves the frames)
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n + m, n + m);
+    J.topLeftCorner(n, n) = model.stiffness(q);
+    Eigen::VectorXd rhs(n + m);
+    rhs.head(n) = -e.R;
+    int row = n;
+    Eigen::VectorXd dR_lam, dR_th;
+    double dct_lam = 0.0, dct_th = 0.0;
+    if (u.inflow) {
+      const Equations p = evaluate(model_at(c, theta, lam + h_lam), q, false);
+      const Equations mm = evaluate(model_at(c, theta, lam - h_lam), q, false);
+      dR_lam = (p.R - mm.R) / (2 * h_lam);
+      dct_lam = (p.ct - mm.ct) / (2 * h_lam);
+    }
+    if (u.collective) {
+      const Equations p = evaluate(model_at(c, theta + h_theta, lam), q, false);
+      const Equations mm = evaluate(model_at(c, theta - h_theta, lam), q, false);
+      dR_th = (p.R - mm.R) / (2 * h_theta);
+      dct_th = (p.ct - mm.ct) / (2 * h_theta);
+    }
+    int col = n;
+    if (u.inflow) J.col(col++).head(n) = dR_lam;
+    if (u.collective) J.col(col++).head(n) = dR_th;
+    if (u.inflow) {  // 2 lambda |lambda| - C_T = 0
+      J.row(row).head(n) = -e.dct;
+      col = n;
+      J(row, col++) = 4.0 * std::abs(lam) - dct_lam;
+      if (u.collective) J(row, col) = -dct_th;
+      rhs(row++) = -g_lam;
+    }
+    if (u.collective) {  // C_T / sigma - target = 0
+      J.row(row).head(n) = e.dct / sigma;
+      col = n;
+      if (u.inflow) J(row, col++) = dct_lam / sigma;
+      J(row, col) = dct_th / sigma;
+      rhs(row++) = -g_th;
+    }
+    const Eigen::VectorXd dx = J.partialPivLu().solve(rhs);
+    // backtracking on a merit that weighs the residual by the load scale and C_T by 1e-3
+    auto merit = [&](double r, double gl, double gt) {
+      return std::pow(r / force_scale, 2) + std::pow(gl / 1e-3, 2) + std::pow(gt / 1e-2, 2);
+    };
+    const double m0 = merit(rnorm, g_lam, g_th);
+    double step = 1.0;
+    for (int ls = 0; ls < 12; ++ls, step *= 0.5) {
+      const Eigen::VectorXd qt = q + step * dx.head(n);
+      const double lt = u.inflow ? lam + step * dx(n) : lam;
+      const double tt = u.collective ? theta + step * dx(n + m - 1) : theta;
+      beam::BladeModel mt = model_at(c, tt, lt);
+      const Equations et = evaluate(mt, qt, false);
+      const double gl = u.inflow ? 2.0 * lt * std::abs(lt) - et.ct : 0.0;
+      const double gt = u.collective ? et.ct / sigma - *o.ct_over_sigma : 0.0;
+      if (merit(et.R.norm(), gl, gt) < m0 || ls == 11) {
+        q = qt, lam = lt, theta = tt;
+        model = std::move(mt);
+        break;
+      }
+    }
+  }
+
+  out.equilibrium.q = q;
+  out.equilibrium.stations = model.deflections(q);
+  out.equilibrium.tip = out.equilibrium.stations.back();
+  out.equilibrium.iterations = first.iterations + out.coupled_iterations;
+  out.equilibrium.load_steps = first.load_steps;
+  out.equilibrium.residual_norm = model.residual(q).norm();
+  out.equilibrium.residual_history = history;
+  out.collective_deg = theta;
+  out.inflow = lam;
+  out.rotor = rotor_parameters(model);
+  out.ct_over_sigma = out.thrust_coefficient / sigma;
+  out.torque_coefficient = rotor_coefficients(model, model.airload_resultant(q)).torque;
+  out.model = std::move(model);
+  return out;
+}
+
+}  // namespace rota::analysis

@@ -1,0 +1,35 @@
+#pragma once
+// The aerodynamic keys of a case file: `aero` (the airfoil and the air), `hover` (the condition of
+// `rota hover`) and `stability` (the eigenproblem). Read and checked with the blade (every
+// problem an InputError at its node); the chord and air density that the literature gives as a
+// solidity and a Lock number are resolved once the blade's mass is known.
+#include <optional>
+
+#include "rota/aero/airfoil.hpp"
+#include "rota/analysis/aeroelastic_stability.hpp"
+#include "rota/analysis/hover_equilibrium.hpp"
+#include "rota/beam/blade_input.hpp"
+#include "rota/io/schema.hpp"
+
+namespace rota::io {
+
+struct AeroSpec {
+  aero::AeroInput aero;  // enabled; semichord and air_density set when given directly
+  std::optional<double> solidity, lock_number;  // to resolve against the rotor and the blade
+  SourceLocation where;
+};
+
+struct AeroSpecs {
+  std::optional<AeroSpec> aero;
+  analysis::HoverOptions hover;
+  analysis::StabilityOptions stability;
+};
+
+// `root` is the case map; `collective_deg` the rotor's (the hover default).
+AeroSpecs read_aero_specs(const Fields& root, const std::string& file, double collective_deg);
+
+// The case's aerodynamics resolved on its structure: the chord from the solidity, the air density
+// from the Lock number (with the flap inertia of the structural model). Enables the airloads.
+void enable_aero(beam::StructuralCase& c, const AeroSpec& spec);
+
+}  // namespace rota::io

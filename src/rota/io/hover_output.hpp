@@ -1,0 +1,21 @@
+#pragma once
+// Machine-readable outputs of `rota hover`: the JSON result and the CSV tables
+// (file formats: docs/user-guide.md).
+#include <filesystem>
+
+#include "rota/analysis/hover_analysis.hpp"
+#include "rota/io/schema.hpp"
+
+namespace rota::io {
+
+// {collective_deg, thrust_coefficient, ct_over_sigma, torque_coefficient, inflow, rotor {solidity,
+// lock_number, chord_over_radius, flap_inertia}, tip, stations, iterations, residual_norm,
+// method, basis, stable, eigenvalues: [{index, label, real_per_rev, imag_per_rev, damping_ratio,
+// frequency_hz, participation}]}.
+Json hover_result_json(const analysis::HoverAnalysis& h);
+
+// DIR/deflections.csv (as `rota static`) and DIR/eigenvalues.csv: index, label, real_per_rev,
+// imag_per_rev, damping_ratio, frequency_hz, flap, lag, torsion, axial.
+void write_hover_csvs(const std::filesystem::path& dir, const analysis::HoverAnalysis& h);
+
+}  // namespace rota::io

@@ -82,8 +82,12 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
     mo.count = std::min<int>(int(ts.K.rows()), o.modes + 4 * o.axial_modes + 20);
     mo.gyroscopic = false;
     const std::vector<Mode> all = modes_from_tangents(model, ts, mo);
+    // axial modes that are not already among the basis modes (with the axial dofs kept, the
+    // lowest o.modes modes are in it)
+    const std::size_t first = c.identity() ? std::size_t(o.modes) : 0;
     int added = 0;
-    for (const Mode& m : all) {
+    for (std::size_t i = first; i < all.size(); ++i) {
+      const Mode& m = all[i];
       if (added == o.axial_modes) break;
       if (m.label.back() != 'A') continue;
       Phi.conservativeResize(Eigen::NoChange, Phi.cols() + 1);

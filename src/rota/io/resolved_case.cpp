@@ -104,6 +104,40 @@ Json hinge(const std::optional<beam::HingeInput>& h, double offset) {
   return {{"offset", offset}, {"spring", h->spring}, {"damper", h->damper}};
 }
 
+// The aero, hover and stability keys, resolved: the chord or solidity and the air density or Lock
+// number as given (the other of each pair needs the structural model: `rota hover` reports it).
+void add_aero(Json& doc, const AeroSpecs& s) {
+  const aero::AeroInput& a = s.aero->aero;
+  Json j = Json::object();
+  if (s.aero->solidity) j["solidity"] = *s.aero->solidity; else j["chord"] = 2.0 * a.airfoil.semichord;
+  if (s.aero->lock_number) j["lock_number"] = *s.aero->lock_number; else j["air_density"] = a.air_density;
+  j["lift_slope"] = a.airfoil.lift_slope;
+  j["drag_coefficient"] = a.airfoil.drag_coefficient;
+  j["moment_coefficient"] = a.airfoil.moment_coefficient;
+  j["ac_offset"] = a.airfoil.ac_offset;
+  j["reverse_flow"] = a.reverse_flow == aero::ReverseFlow::circle ? "circle" : "pointwise";
+  j["apparent_mass"] = a.apparent_mass;
+  doc["aero"] = j;
+  const analysis::HoverOptions& h = s.hover;
+  Json hv = Json::object();
+  if (h.ct_over_sigma) hv["ct_over_sigma"] = *h.ct_over_sigma; else hv["collective_deg"] = *h.collective_deg;
+  hv["inflow"] = h.inflow == analysis::InflowModel::prescribed ? "prescribed"
+                 : h.inflow == analysis::InflowModel::linear   ? "linear"
+                                                                : "momentum";
+  if (h.inflow == analysis::InflowModel::prescribed) hv["inflow_ratio"] = h.prescribed_inflow;
+  hv["max_iterations"] = h.max_iterations;
+  doc["hover"] = hv;
+  const analysis::StabilityOptions& st = s.stability;
+  Json sj = {{"method", st.method == analysis::StabilityMethod::modal ? "modal" : "full"},
+             {"axial", st.axial == analysis::AxialTreatment::substitution ? "substitution" : "kept"}};
+  if (st.method == analysis::StabilityMethod::modal) {
+    sj["modes"] = st.modes;
+    sj["axial_modes"] = st.axial_modes;
+    sj["structural_damping"] = st.structural_damping;
+  }
+  doc["stability"] = sj;
+}
+
 // The rotor, blade, loads and modes keys, resolved (pretwist always as its table).
 void add_blade(const BladeSpec& s, Json& doc) {
   const beam::RotorInput& r = s.rotor;
@@ -136,6 +170,7 @@ void add_blade(const BladeSpec& s, Json& doc) {
   doc["loads"] = {{"tip", {{"force", vec3(s.loads.tip_force)}, {"moment", vec3(s.loads.tip_moment)}}},
                   {"distributed", {{"force", vec3(s.loads.distributed_force)}}}};
   doc["modes"] = {{"count", s.modes.count}, {"gyroscopic", s.modes.gyroscopic}};
+  if (s.aero.aero) add_aero(doc, s.aero);
 }
 
 }  // namespace

@@ -1,0 +1,129 @@
+// `rota hover` end to end: the shipped isotropic hover example (text, JSON, files), and broken
+// aerodynamic inputs (exit code 2 at the offending line).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rota::test;
+
+// A valid hover case; the line numbers below refer to it.
+const std::string kHover = R"(rota: 1
+units: SI
+rotor: {blades: 4, radius: 5.0, rpm: 300, root_offset: 0.25}
+blade:
+  elements: 6
+  uniform: {flap_per_rev: 1.12, lag_per_rev: 0.73, torsion_per_rev: 4.0, mass_per_length: 10}
+aero: {chord: 0.3, air_density: 1.225}
+hover: {collective_deg: 8}
+stability: {method: modal, modes: 6}
+)";
+
+class HoverCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rota_hover_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Output rota(const std::string& args) const { return run_rota(args, dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return "'" + p.string() + "'";
+  }
+  fs::path dir_;
+};
+
+TEST_F(HoverCli, ShippedExampleGivesTrimDeflectionsAndLabelledEigenvalues) {
+  const std::string example = "'" + (fs::path(ROTA_EXAMPLES) / "hover_isotropic_stiff_inplane.yaml").string() + "'";
+  const Output o = rota("hover " + example + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["command"], "hover");
+  for (const char* k : {"collective_deg", "thrust_coefficient", "ct_over_sigma", "inflow", "tip", "stations",
+                        "eigenvalues", "method", "rotor", "stable"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  // the literature blade's parameters come back as given (Lock number 5, solidity 0.1)
+  EXPECT_NEAR(j["rotor"]["lock_number"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(j["rotor"]["solidity"].get<double>(), 0.1, 1e-8);
+  EXPECT_NEAR(j["collective_deg"].get<double>(), 11.46, 1e-12);
+  // momentum inflow of the thrust it produces
+  EXPECT_NEAR(j["inflow"].get<double>(), std::sqrt(j["thrust_coefficient"].get<double>() / 2), 1e-10);
+  EXPECT_GT(j["tip"]["u3"].get<double>(), 0.0);  // flaps up under thrust
+  const auto& ev = j["eigenvalues"];
+  ASSERT_GE(ev.size(), 6u);
+  EXPECT_EQ(ev[0]["label"], "1F");
+  EXPECT_EQ(ev[1]["label"], "1L");
+  // 1F damping near the rigid-blade -gamma/16 = -0.3125 (the elastic blade at 0.2 rad: within 15 %)
+  EXPECT_NEAR(ev[0]["real_per_rev"].get<double>(), -0.3125, 0.15 * 0.3125);
+  EXPECT_NEAR(ev[1]["imag_per_rev"].get<double>(), 1.5, 0.1);
+  EXPECT_TRUE(j["stable"].get<bool>());
+
+  const Output f = rota("hover " + example + " -o '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_NE(f.out.find("Stability (full system"), std::string::npos);
+  for (const char* file : {"result.json", "deflections.csv", "eigenvalues.csv", "deflection.png", "eigenvalues.png"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / file)) << file;
+}
+
+TEST_F(HoverCli, TrimToAThrustCoefficient) {
+  const Output o = rota("hover " + write("trim.yaml", replace(kHover, "hover: {collective_deg: 8}", "hover: {ct_over_sigma: 0.06}")) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_NEAR(j["ct_over_sigma"].get<double>(), 0.06, 1e-10);
+  EXPECT_EQ(j["method"], "modal");
+  EXPECT_EQ(j["basis"], 6);
+}
+
+TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
+  struct Broken {
+    std::string name, text;
+    int line;
+    std::string fragment;
+  };
+  const std::string& h = kHover;
+  const std::vector<Broken> cases = {
+      {"no_aero", set_line(set_line(h, 9, ""), 7, ""), 7, "needs the blade's `aero`"},
+      {"chord_and_solidity", replace(h, "chord: 0.3,", "chord: 0.3, solidity: 0.07,"), 7, "cannot be combined with `chord`"},
+      {"no_chord", replace(h, "chord: 0.3, ", ""), 7, "missing `chord` or `solidity`"},
+      {"density_and_lock", replace(h, "air_density: 1.225", "air_density: 1.225, lock_number: 5"), 7, "cannot be combined"},
+      {"negative_chord", replace(h, "chord: 0.3", "chord: -0.3"), 7, "must be a positive number"},
+      {"bad_reverse_flow", replace(h, "air_density: 1.225", "air_density: 1.225, reverse_flow: none"), 7, "pointwise or circle"},
+      {"collective_and_thrust", replace(h, "collective_deg: 8", "collective_deg: 8, ct_over_sigma: 0.07"), 8, "cannot be combined"},
+      {"collective_huge", replace(h, "collective_deg: 8", "collective_deg: 75"), 8, "less than 60"},
+      {"prescribed_without_ratio", replace(h, "collective_deg: 8", "collective_deg: 8, inflow: prescribed"), 8, "inflow_ratio"},
+      {"ratio_without_prescribed", replace(h, "collective_deg: 8", "collective_deg: 8, inflow_ratio: 0.05"), 8, "inflow_ratio"},
+      {"hover_unknown_key", replace(h, "collective_deg: 8", "collective: 8"), 8, "unknown key `collective`"},
+      {"modes_with_full", replace(h, "method: modal", "method: full"), 9, "`method: modal` only"},
+      {"bad_method", replace(h, "method: modal", "method: floquet"), 9, "full or modal"},
+      {"modes_zero", replace(h, "modes: 6", "modes: 0"), 9, ">= 1"},
+      {"aero_without_blade",
+       "rota: 1\nunits: SI\nmaterials: {alu: {E: 7.0e10, nu: 0.3}}\n"
+       "sections: {bar: {type: rectangle, width: 0.1, height: 0.02, material: alu}}\n"
+       "aero: {chord: 0.3, air_density: 1.2}\n",
+       5, "without a `blade`"},
+  };
+  for (const Broken& c : cases) {
+    SCOPED_TRACE(c.name);
+    for (const std::string command : {"check", "hover --no-plots"}) {
+      const Output r = rota(command + " " + write(c.name + ".yaml", c.text));
+      EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+      EXPECT_NE(r.err.find(c.name + ".yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
+    }
+  }
+  // a structural case without `aero`: hover says what it needs
+  const Output r = rota("hover " + write("plain.yaml", set_line(set_line(set_line(h, 9, ""), 8, ""), 7, "")));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("has no `aero`"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rota/analysis/mode_labels.hpp"
+#include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -57,14 +58,19 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
                   const StabilityOptions& o) {
   Basis b;
   Eigen::MatrixXd Phi;
-  if (c.identity()) {
+  // the structural modes: the basis and, when asked, enough further ones to find axial modes
+  std::vector<Mode> modes;
+  if (c.identity() || o.axial_modes > 0) {
     ModesOptions mo;
-    mo.count = o.modes;
+    mo.count = std::min<int>(int(ts.K.rows()), o.axial_modes > 0 ? o.modes + 4 * o.axial_modes + 20 : o.modes);
     mo.gyroscopic = false;
-    const std::vector<Mode> modes = modes_from_tangents(model, ts, mo);
-    Phi.resize(ts.K.rows(), modes.size());
-    b.omega.resize(modes.size());
-    for (std::size_t i = 0; i < modes.size(); ++i) {
+    modes = modes_from_tangents(model, ts, mo);
+  }
+  if (c.identity()) {
+    const std::size_t k = std::min<std::size_t>(modes.size(), std::size_t(o.modes));
+    Phi.resize(ts.K.rows(), k);
+    b.omega.resize(k);
+    for (std::size_t i = 0; i < k; ++i) {
       Phi.col(i) = modes[i].shape;
       b.omega(i) = 2.0 * M_PI * modes[i].frequency_hz;
     }
@@ -78,10 +84,7 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
     b.omega = es.eigenvalues().head(k).cwiseMax(0.0).cwiseSqrt();
   }
   if (o.axial_modes > 0) {  // "axial mode used": the lowest axial modes of the full structure
-    ModesOptions mo;
-    mo.count = std::min<int>(int(ts.K.rows()), o.modes + 4 * o.axial_modes + 20);
-    mo.gyroscopic = false;
-    const std::vector<Mode> all = modes_from_tangents(model, ts, mo);
+    const std::vector<Mode>& all = modes;
     // axial modes that are not already among the basis modes (with the axial dofs kept, the
     // lowest o.modes modes are in it)
     const std::size_t first = c.identity() ? std::size_t(o.modes) : 0;
@@ -150,17 +153,21 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
   A.bottomRightCorner(nb, nb) = -lu.solve(Cr) / Om;
   if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
   out.neutral_tolerance = 1e-13 * A.cwiseAbs().colwise().sum().maxCoeff();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-  if (es.info() != Eigen::Success) throw ConvergenceError("stability: the eigenvalue solver did not converge");
+  NonsymmetricEigen es;
+  try {
+    es = nonsymmetric_eigen(A);
+  } catch (const std::runtime_error& e) {
+    throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
+  }
 
   for (int i = 0; i < 2 * nb; ++i) {
-    const std::complex<double> s = es.eigenvalues()(i);
+    const std::complex<double> s = es.values(i);
     if (s.imag() < 0.0) continue;  // one of each pair
     Eigenvalue e;
     e.s = s;
     e.frequency_hz = s.imag() * Om / (2.0 * M_PI);
     e.damping_ratio = std::abs(s) > 0 ? -s.real() / std::abs(s) : 0.0;
-    Eigen::VectorXcd x = b.right.cast<std::complex<double>>() * es.eigenvectors().col(i).head(nb);
+    Eigen::VectorXcd x = b.right.cast<std::complex<double>>() * es.vectors.col(i).head(nb);
     Eigen::Index k;
     x.cwiseAbs().maxCoeff(&k);
     if (std::abs(x(k)) > 0) x /= x(k);  // largest dof real and 1

@@ -23,6 +23,13 @@ beam::BladeModel model_at(const beam::StructuralCase& c, double collective_deg, 
   return m;
 }
 
+beam::BladeModel& with_inflow(beam::BladeModel& m, double inflow) {
+  aero::Inflow in = m.inflow();
+  in.inflow_ratio = inflow;
+  m.set_inflow(in);
+  return m;
+}
+
 // The coupled state: blade dofs, then the inflow and the collective when they are unknowns.
 struct Unknowns {
   bool inflow = false, collective = false;
@@ -106,9 +113,10 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& o) {
     int row = n;
     Eigen::VectorXd dR_lam, dR_th;
     double dct_lam = 0.0, dct_th = 0.0;
-    if (u.inflow) {
-      const Equations p = evaluate(model_at(c, theta, lam + h_lam), q, false);
-      const Equations mm = evaluate(model_at(c, theta, lam - h_lam), q, false);
+    if (u.inflow) {  // the inflow is a setting of the model: no rebuild
+      const Equations p = evaluate(with_inflow(model, lam + h_lam), q, false);
+      const Equations mm = evaluate(with_inflow(model, lam - h_lam), q, false);
+      with_inflow(model, lam);
       dR_lam = (p.R - mm.R) / (2 * h_lam);
       dct_lam = (p.ct - mm.ct) / (2 * h_lam);
     }
@@ -146,15 +154,19 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& o) {
       const Eigen::VectorXd qt = q + step * dx.head(n);
       const double lt = u.inflow ? lam + step * dx(n) : lam;
       const double tt = u.collective ? theta + step * dx(n + m - 1) : theta;
-      beam::BladeModel mt = model_at(c, tt, lt);
+      // a new collective moves the frames (a new model); a new inflow only resets the air
+      std::optional<beam::BladeModel> rebuilt;
+      if (tt != theta) rebuilt.emplace(model_at(c, tt, lt));
+      beam::BladeModel& mt = rebuilt ? *rebuilt : with_inflow(model, lt);
       const Equations et = evaluate(mt, qt, false);
       const double gl = u.inflow ? 2.0 * lt * std::abs(lt) - et.ct : 0.0;
       const double gt = u.collective ? et.ct / sigma - *o.ct_over_sigma : 0.0;
       if (merit(et.R.norm(), gl, gt) < m0 || ls == 11) {
         q = qt, lam = lt, theta = tt;
-        model = std::move(mt);
+        if (rebuilt) model = std::move(*rebuilt);
         break;
       }
+      with_inflow(model, lam);
     }
   }
 

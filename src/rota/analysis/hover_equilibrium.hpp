@@ -21,7 +21,8 @@ struct HoverOptions {
   std::optional<double> ct_over_sigma;   // the collective trimmed to this C_T / sigma
   InflowModel inflow = InflowModel::momentum;
   double prescribed_inflow = 0.0;        // lambda, for InflowModel::prescribed
-  StaticOptions static_options;          // the first, structural-style solve at the starting inflow
+  // the first solve at the starting inflow and collective: loose, the coupled Newton finishes it
+  StaticOptions static_options{60, 1e-4, 64};
   int max_iterations = 40;               // coupled Newton iterations
   double tolerance = 1e-9;               // |R| relative to the load scale; C_T to 1e-12
 };

@@ -5,19 +5,11 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "rota/core/blas_lock.hpp"
+
 namespace rota::section {
 
 namespace {
-
-// The BLAS under CHOLMOD (Debian's serial OpenBLAS) shares work buffers between calls and is not
-// safe to call from two threads at once: two section analyses running concurrently gave
-// "not positive definite" failures and, worse, silently wrong stiffnesses. Every factorization
-// and solve of the process therefore takes this lock; the rest of the analysis (assembly,
-// ordering, properties) stays parallel.
-std::mutex& blas_lock() {
-  static std::mutex m;
-  return m;
-}
 
 // CHOLMOD's supernodal factorization runs OpenMP only to scatter each update into its parent
 // supernode, with a thread count fixed when the library was built (4 for Debian's). Those loops

@@ -1,0 +1,55 @@
+#include "rota/core/dense_eigen.hpp"
+
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rota/core/blas_lock.hpp"
+
+extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda, double* wr,
+                       double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr, double* work,
+                       const int* lwork, int* info);
+
+namespace rota {
+
+NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors) {
+  const int n = int(A.rows());
+  NonsymmetricEigen out;
+  if (n == 0) return out;
+  Eigen::MatrixXd a = A;  // overwritten by LAPACK
+  std::vector<double> wr(n), wi(n), vr(vectors ? std::size_t(n) * n : 1);
+  const char jobvr = vectors ? 'V' : 'N';
+  const int ldvr = vectors ? n : 1, one = 1;
+  int info = 0, lwork = -1;
+  double query = 0;
+  {
+    const std::lock_guard<std::mutex> lock(blas_lock());
+    dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info);
+    lwork = std::max(1, int(query));
+    std::vector<double> work(lwork);
+    dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, work.data(), &lwork,
+           &info);
+  }
+  if (info != 0) throw std::runtime_error("LAPACK dgeev failed (info = " + std::to_string(info) + ")");
+  out.values.resize(n);
+  for (int i = 0; i < n; ++i) out.values(i) = {wr[i], wi[i]};
+  if (!vectors) return out;
+  // a complex pair (wi > 0 at j, < 0 at j+1) stores Re and Im of the vector of j in columns j, j+1
+  out.vectors.resize(n, n);
+  const Eigen::Map<const Eigen::MatrixXd> V(vr.data(), n, n);
+  for (int j = 0; j < n; ++j) {
+    if (wi[j] == 0.0) {
+      out.vectors.col(j) = V.col(j).cast<std::complex<double>>();
+    } else if (wi[j] > 0.0 && j + 1 < n) {
+      for (int i = 0; i < n; ++i) {
+        out.vectors(i, j) = {V(i, j), V(i, j + 1)};
+        out.vectors(i, j + 1) = {V(i, j), -V(i, j + 1)};
+      }
+      ++j;
+    }
+  }
+  return out;
+}
+
+}  // namespace rota

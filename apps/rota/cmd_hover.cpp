@@ -15,6 +15,7 @@ namespace rota::app {
 namespace {
 
 constexpr std::size_t kPrintedEigenvalues = 12;
+constexpr double kStallWarningDeg = 12.0;  // a typical rotor airfoil's stall onset at low Mach
 
 void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
   print_blade_header("Hover", run);
@@ -60,6 +61,9 @@ int run_hover(const BladeOptions& o) {
   const analysis::HoverAnalysis h =
       analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
 
+  if (h.equilibrium.max_angle_of_attack_deg > kStallWarningDeg)
+    spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "
+                 "lift and damping there are overestimated", h.equilibrium.max_angle_of_attack_deg);
   const io::Json doc = result_document("hover", run, seconds_since(t0), io::hover_result_json(h));
   if (!o.json) print_hover(run, h);
   if (!o.out_dir.empty()) {

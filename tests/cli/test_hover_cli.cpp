@@ -83,6 +83,22 @@ TEST_F(HoverCli, TrimToAThrustCoefficient) {
   EXPECT_EQ(j["basis"], 6);
 }
 
+// The literature's way: chord by c/R, thrust by C_T. And a coupled Newton that cannot converge in
+// the iterations allowed is reported with exit code 3 and the residuals, not as a result.
+TEST_F(HoverCli, NondimensionalInputsAndNonConvergence) {
+  const std::string nd = replace(replace(kHover, "chord: 0.3", "chord_over_radius: 0.06"), "collective_deg: 8",
+                                 "thrust_coefficient: 0.005");
+  const Output o = rota("hover " + write("nd.yaml", nd) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_NEAR(j["rotor"]["chord_over_radius"].get<double>(), 0.06, 1e-12);
+  EXPECT_NEAR(j["thrust_coefficient"].get<double>(), 0.005, 1e-11);
+  EXPECT_GT(j["max_angle_of_attack_deg"].get<double>(), 0.0);
+  const Output f = rota("hover " + write("stuck.yaml", replace(kHover, "collective_deg: 8", "collective_deg: 8, max_iterations: 1")));
+  EXPECT_EQ(f.code, 3) << f.err;
+  EXPECT_NE(f.err.find("no aeroelastic equilibrium after 1 coupled Newton iterations"), std::string::npos) << f.err;
+}
+
 TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
   struct Broken {
     std::string name, text;
@@ -92,8 +108,9 @@ TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
   const std::string& h = kHover;
   const std::vector<Broken> cases = {
       {"no_aero", set_line(set_line(h, 9, ""), 7, ""), 7, "needs the blade's `aero`"},
-      {"chord_and_solidity", replace(h, "chord: 0.3,", "chord: 0.3, solidity: 0.07,"), 7, "cannot be combined with `chord`"},
-      {"no_chord", replace(h, "chord: 0.3, ", ""), 7, "missing `chord` or `solidity`"},
+      {"chord_and_solidity", replace(h, "chord: 0.3,", "chord: 0.3, solidity: 0.07,"), 7, "exactly one of `chord`, `solidity`"},
+      {"no_chord", replace(h, "chord: 0.3, ", ""), 7, "exactly one of `chord`, `solidity`"},
+      {"thrust_and_ct_over_sigma", replace(h, "collective_deg: 8", "thrust_coefficient: 0.005, ct_over_sigma: 0.07"), 8, "cannot be combined"},
       {"density_and_lock", replace(h, "air_density: 1.225", "air_density: 1.225, lock_number: 5"), 7, "cannot be combined"},
       {"negative_chord", replace(h, "chord: 0.3", "chord: -0.3"), 7, "must be a positive number"},
       {"bad_reverse_flow", replace(h, "air_density: 1.225", "air_density: 1.225, reverse_flow: none"), 7, "pointwise or circle"},

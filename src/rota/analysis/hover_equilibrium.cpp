@@ -62,10 +62,12 @@ double rigid_blade_collective_deg(const beam::StructuralCase& c, double target, 
   return theta75 / kDeg - beam::pretwist_at(c.blade.pretwist, r75).first / kDeg;
 }
 
-HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& o) {
+HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& options) {
   HoverResult out;
-  const Unknowns u{o.inflow != InflowModel::prescribed, o.ct_over_sigma.has_value()};
   const double sigma = rotor_parameters(beam::BladeModel(c)).solidity;
+  HoverOptions o = options;
+  if (o.thrust_coefficient) o.ct_over_sigma = *o.thrust_coefficient / sigma;
+  const Unknowns u{o.inflow != InflowModel::prescribed, o.ct_over_sigma.has_value()};
   const double a = c.aero.airfoil.lift_slope;
   double theta = o.collective_deg ? *o.collective_deg
                  : o.ct_over_sigma ? rigid_blade_collective_deg(c, *o.ct_over_sigma, sigma)
@@ -181,7 +183,9 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& o) {
   out.inflow = lam;
   out.rotor = rotor_parameters(model);
   out.ct_over_sigma = out.thrust_coefficient / sigma;
-  out.torque_coefficient = rotor_coefficients(model, model.airload_resultant(q)).torque;
+  const beam::AirloadResultant loads = model.airload_resultant(q);
+  out.torque_coefficient = rotor_coefficients(model, loads).torque;
+  out.max_angle_of_attack_deg = loads.max_angle_of_attack / kDeg;
   out.model = std::move(model);
   return out;
 }

@@ -18,7 +18,8 @@ enum class InflowModel {
 
 struct HoverOptions {
   std::optional<double> collective_deg;  // given collective (root pitch, degrees), or
-  std::optional<double> ct_over_sigma;   // the collective trimmed to this C_T / sigma
+  std::optional<double> ct_over_sigma;   // the collective trimmed to this C_T / sigma, or
+  std::optional<double> thrust_coefficient;  // to this C_T
   InflowModel inflow = InflowModel::momentum;
   double prescribed_inflow = 0.0;        // lambda, for InflowModel::prescribed
   // the first solve at the starting inflow and collective: loose, the coupled Newton finishes it
@@ -33,6 +34,7 @@ struct HoverResult {
   double collective_deg = 0.0;
   double inflow = 0.0;                    // lambda
   double thrust_coefficient = 0.0, ct_over_sigma = 0.0, torque_coefficient = 0.0;
+  double max_angle_of_attack_deg = 0.0;   // over the span: the linear lift knows no stall
   RotorParameters rotor;
   int coupled_iterations = 0;
 };

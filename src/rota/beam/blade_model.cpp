@@ -191,6 +191,9 @@ AirloadResultant BladeModel::airload_resultant(const Eigen::VectorXd& q, bool gr
       for (int j = 0; j < int(kAeroIdx.size()); ++j) k[kAeroIdx[j]].d[j] = 1.0;
       const PointAirloads<D> r = point_airloads(k, rest, rest, p, e.air_at(p, air), *air.aero);
       const double w = e.weights[g];
+      if (!r.loads.reversed)
+        out.max_angle_of_attack =
+            std::max(out.max_angle_of_attack, std::abs(std::atan2(-r.flow.U_zeta.v, r.flow.U_eta.v)));
       Vec3<double> F{r.force[0].v, r.force[1].v, r.force[2].v}, Mo{r.moment[0].v, r.moment[1].v, r.moment[2].v};
       const Vec3<double> pos{p.origin[0] + p.x + kv(kLu), p.origin[1] + kv(kLv), p.origin[2] + kv(kLw)};
       const Vec3<double> arm{pos[1] * F[2] - pos[2] * F[1], pos[2] * F[0] - pos[0] * F[2], pos[0] * F[1] - pos[1] * F[0]};

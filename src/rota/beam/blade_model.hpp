@@ -24,6 +24,7 @@ struct AirloadResultant {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the hub centre
   Eigen::MatrixXd force_gradient;                    // d force / d q (3 x dofs), when asked
+  double max_angle_of_attack = 0.0;                  // largest |alpha_A| of the Gauss points (rad)
 };
 
 // Deflection of one node of the mesh (blade frame translations; slopes and twist in the frame of

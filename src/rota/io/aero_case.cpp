@@ -18,12 +18,15 @@ void one_of_pair(const Fields& f, const char* a, const char* b) {
 AeroSpec read_aero(const Fields& f) {
   AeroSpec s;
   s.where = f.where();
-  one_of_pair(f, "chord", "solidity");
+  if (f.has("chord_over_radius") + f.has("chord") + f.has("solidity") != 1)
+    f.fail(f.has("chord") ? "chord" : "solidity",
+           "give exactly one of `chord`, `solidity` and `chord_over_radius` (the blade's chord, three ways)");
   one_of_pair(f, "air_density", "lock_number");
   aero::AeroInput& a = s.aero;
   a.enabled = true;
   if (f.has("chord")) a.airfoil.semichord = 0.5 * f.number("chord");
   if (f.has("solidity")) s.solidity = f.number("solidity");
+  if (f.has("chord_over_radius")) s.chord_over_radius = f.number("chord_over_radius");
   if (f.has("air_density")) a.air_density = f.number("air_density");
   if (f.has("lock_number")) s.lock_number = f.number("lock_number");
   a.airfoil.lift_slope = f.number("lift_slope");
@@ -37,10 +40,16 @@ AeroSpec read_aero(const Fields& f) {
 
 analysis::HoverOptions read_hover(const Fields& f, double collective_deg) {
   analysis::HoverOptions h;
-  if (f.has("collective_deg") && f.has("ct_over_sigma"))
-    f.fail("ct_over_sigma", "cannot be combined with `collective_deg`: the collective is either given or trimmed");
+  int given = 0;
+  for (const char* k : {"collective_deg", "ct_over_sigma", "thrust_coefficient"}) {
+    if (f.has(k) && given++)
+      f.fail(k, "cannot be combined with the other: give one of `collective_deg`, `ct_over_sigma` and "
+                "`thrust_coefficient` (the collective is either given or trimmed)");
+  }
   if (f.has("ct_over_sigma")) {
     h.ct_over_sigma = f.number("ct_over_sigma");
+  } else if (f.has("thrust_coefficient")) {
+    h.thrust_coefficient = f.number("thrust_coefficient");
   } else {
     h.collective_deg = f.has("collective_deg") ? f.number("collective_deg") : collective_deg;
     if (!(std::abs(*h.collective_deg) < 60))
@@ -90,6 +99,7 @@ void enable_aero(beam::StructuralCase& c, const AeroSpec& spec) {
   c.aero = spec.aero;
   const double R = c.rotor.radius;
   if (spec.solidity) c.aero.airfoil.semichord = 0.5 * *spec.solidity * M_PI * R / c.rotor.blades;
+  if (spec.chord_over_radius) c.aero.airfoil.semichord = 0.5 * *spec.chord_over_radius * R;
   if (spec.lock_number) {
     beam::StructuralCase probe = c;
     probe.aero.air_density = 1.0;

@@ -15,7 +15,7 @@ namespace rota::io {
 
 struct AeroSpec {
   aero::AeroInput aero;  // enabled; semichord and air_density set when given directly
-  std::optional<double> solidity, lock_number;  // to resolve against the rotor and the blade
+  std::optional<double> solidity, chord_over_radius, lock_number;  // resolved against the rotor and the blade
   SourceLocation where;
 };
 

@@ -30,6 +30,7 @@ Json hover_result_json(const analysis::HoverAnalysis& h) {
               {"ct_over_sigma", e.ct_over_sigma},
               {"torque_coefficient", e.torque_coefficient},
               {"inflow", e.inflow},
+              {"max_angle_of_attack_deg", e.max_angle_of_attack_deg},
               {"rotor",
                {{"solidity", e.rotor.solidity},
                 {"lock_number", e.rotor.lock_number},

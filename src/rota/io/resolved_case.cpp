@@ -109,7 +109,9 @@ Json hinge(const std::optional<beam::HingeInput>& h, double offset) {
 void add_aero(Json& doc, const AeroSpecs& s) {
   const aero::AeroInput& a = s.aero->aero;
   Json j = Json::object();
-  if (s.aero->solidity) j["solidity"] = *s.aero->solidity; else j["chord"] = 2.0 * a.airfoil.semichord;
+  if (s.aero->solidity) j["solidity"] = *s.aero->solidity;
+  else if (s.aero->chord_over_radius) j["chord_over_radius"] = *s.aero->chord_over_radius;
+  else j["chord"] = 2.0 * a.airfoil.semichord;
   if (s.aero->lock_number) j["lock_number"] = *s.aero->lock_number; else j["air_density"] = a.air_density;
   j["lift_slope"] = a.airfoil.lift_slope;
   j["drag_coefficient"] = a.airfoil.drag_coefficient;
@@ -120,7 +122,9 @@ void add_aero(Json& doc, const AeroSpecs& s) {
   doc["aero"] = j;
   const analysis::HoverOptions& h = s.hover;
   Json hv = Json::object();
-  if (h.ct_over_sigma) hv["ct_over_sigma"] = *h.ct_over_sigma; else hv["collective_deg"] = *h.collective_deg;
+  if (h.ct_over_sigma) hv["ct_over_sigma"] = *h.ct_over_sigma;
+  else if (h.thrust_coefficient) hv["thrust_coefficient"] = *h.thrust_coefficient;
+  else hv["collective_deg"] = *h.collective_deg;
   hv["inflow"] = h.inflow == analysis::InflowModel::prescribed ? "prescribed"
                  : h.inflow == analysis::InflowModel::linear   ? "linear"
                                                                 : "momentum";

@@ -440,6 +440,7 @@ std::vector<ObjectSchema> build() {
                {derived("chord", T::number, "from `solidity`", C::positive, "blade chord c [L]"),
                 derived("solidity", T::number, "from `chord`", C::positive,
                         "rotor solidity sigma = N_b c / (pi R), instead of `chord`"),
+                derived("chord_over_radius", T::number, "from `chord`", C::positive, "c / R, instead of `chord`"),
                 derived("air_density", T::number, "from `lock_number`", C::positive, "air density rho [M/L^3]"),
                 derived("lock_number", T::number, "from `air_density`", C::positive,
                         "Lock number gamma = rho a c R^4 / I_b (I_b = int m r^2 dr), instead of `air_density`"),
@@ -454,13 +455,15 @@ std::vector<ObjectSchema> build() {
                            "r/R + mu sin(psi) < 0 (`circle`)"),
                        {"pointwise", "circle"}),
                 opt("apparent_mass", T::boolean, true, C::none, "include the non-circulatory lift and moment")},
-               "Give exactly one of `chord` and `solidity`, and exactly one of `air_density` and "
-               "`lock_number`."});
+               "Give exactly one of `chord`, `solidity` and `chord_over_radius`, and exactly one of "
+               "`air_density` and `lock_number`."});
   s.push_back({"hover", "Key `hover` of the case: the condition `rota hover` analyses.",
                {derived("collective_deg", T::number, "rotor.collective_deg", C::none,
                         "collective pitch at the blade root [deg]"),
                 derived("ct_over_sigma", T::number, "none", C::none,
                         "thrust target C_T / sigma: the collective is trimmed to it"),
+                derived("thrust_coefficient", T::number, "none", C::none,
+                        "thrust target C_T = T / (rho pi R^2 (Omega R)^2), instead of `ct_over_sigma`"),
                 one_of(opt("inflow", T::string, "momentum", C::one_of,
                            "uniform inflow from momentum theory (`momentum`, solved with the "
                            "equilibrium), `prescribed` (`inflow_ratio`), or `linear` (Drees; "
@@ -469,8 +472,8 @@ std::vector<ObjectSchema> build() {
                 derived("inflow_ratio", T::number, "none", C::none,
                         "prescribed inflow ratio lambda = v / (Omega R), positive down"),
                 opt("max_iterations", T::integer, 40, C::at_least_one, "coupled Newton iterations")},
-               "Give at most one of `collective_deg` and `ct_over_sigma`; `inflow_ratio` is given "
-               "exactly when `inflow: prescribed`."});
+               "Give at most one of `collective_deg`, `ct_over_sigma` and `thrust_coefficient`; "
+               "`inflow_ratio` is given exactly when `inflow: prescribed`."});
   s.push_back({"stability", "Key `stability` of the case: the linearized aeroelastic eigenproblem.",
                {one_of(opt("method", T::string, "full", C::one_of,
                            "`full` finite-element system or `modal` basis of rotating modes"),

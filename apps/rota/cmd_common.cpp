@@ -93,6 +93,14 @@ BladeRun load_blade_run(const std::string& case_file) {
   return run;
 }
 
+BladeRun parse_blade_run(const std::string& text, const std::string& file) {
+  BladeRun run;
+  run.text = text;
+  run.c = io::parse_case(text, file);
+  run.spec = io::required_blade(run.c);
+  return run;
+}
+
 io::Json result_document(const std::string& command, const BladeRun& run, double wall_time_s,
                          const io::Json& body) {
   const beam::RotorInput& r = run.structure.rotor;
@@ -169,6 +177,30 @@ std::vector<double> parse_rpm_range(const std::string& text) {
   }
   std::vector<double> out;
   for (int k = 0; k < int(n); ++k) out.push_back(v[0] + k * v[2]);
+  return out;
+}
+
+std::vector<double> parse_sweep_values(const std::string& text) {
+  const std::string form = "expected A:B:N, N equally spaced values from A to B, e.g. 0:400:5";
+  const std::size_t first = text.find(':'), second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) {
+    throw std::invalid_argument(fmt::format("`{}`: {}", text, form));
+  }
+  const std::string a_text = text.substr(0, first), b_text = text.substr(first + 1, second - first - 1);
+  const std::string n_text = text.substr(second + 1);
+  const auto a = parse_number(a_text), b = parse_number(b_text), n = parse_number(n_text);
+  if (!a) throw std::invalid_argument(fmt::format("`{}`: A `{}` is not a number; {}", text, a_text, form));
+  if (!b) throw std::invalid_argument(fmt::format("`{}`: B `{}` is not a number; {}", text, b_text, form));
+  if (!n || *n != std::floor(*n) || *n < 1) {
+    throw std::invalid_argument(fmt::format("`{}`: N `{}` must be a whole number >= 1; {}", text, n_text, form));
+  }
+  if (*n > kMaxSweepPoints) {
+    throw std::invalid_argument(fmt::format("`{}`: {} values; at most {} allowed", text, n_text, kMaxSweepPoints));
+  }
+  const int count = int(*n);
+  std::vector<double> out;
+  for (int k = 0; k < count; ++k) out.push_back(count == 1 ? *a : *a + (*b - *a) * k / (count - 1));
+  if (count > 1) out.back() = *b;  // exactly B, whatever the rounding
   return out;
 }
 

@@ -33,6 +33,18 @@ struct BladeOptions {
   std::string rpm;           // fan: START:STOP:STEP (empty: from the case's rpm)
 };
 
+// Options of `rota sweep`.
+struct SweepOptions {
+  std::string case_file;
+  std::string param;     // the number to vary: a path in the case file (io/case_edit.hpp)
+  std::string values;    // A:B:N (parse_sweep_values)
+  std::string analysis;  // a name of sweep_analyses(); empty: default_sweep_analysis()
+  bool json = false;     // one JSON document on stdout
+  std::string out_dir;   // empty: write no files
+  bool plots = true;
+  int threads = 0;       // points solved at once; 0: the hardware concurrency
+};
+
 // Each returns the process exit code; bad input throws rota::InputError.
 int run_schema();
 int run_check(const std::string& case_file);
@@ -40,6 +52,8 @@ int run_section(const SectionOptions& options);
 int run_static(const BladeOptions& options);
 int run_modes(const BladeOptions& options);
 int run_fan(const BladeOptions& options);
+int run_hover(const BladeOptions& options);
+int run_sweep(const SweepOptions& options);  // 3 when any point failed, after writing everything
 
 // A case file with its blade read and resolved into the structural model's input.
 struct BladeRun {
@@ -54,6 +68,8 @@ BladeRun read_blade_run(const std::string& case_file);
 void resolve(BladeRun& run);
 // Both.
 BladeRun load_blade_run(const std::string& case_file);
+// read_blade_run from case text already in memory (`file` names it in error locations).
+BladeRun parse_blade_run(const std::string& text, const std::string& file);
 
 // The first keys of a blade result document: rota_version, command, case, input_sha256, units
 // (io::blade_units_json), wall_time_s, rotor {rpm, omega_rad_s, radius, root_offset}; then the
@@ -69,6 +85,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0);
 // Throws std::invalid_argument with a message for the user (STEP > 0, STOP >= START >= 0).
 std::vector<double> parse_rpm_range(const std::string& text);
 constexpr int kMaxFanSpeeds = 1000;
+
+// The values of `rota sweep --values A:B:N`: N equally spaced values from A to B, both included
+// (N = 1: A alone). Throws std::invalid_argument with a message for the user.
+std::vector<double> parse_sweep_values(const std::string& text);
+constexpr int kMaxSweepPoints = 10000;
 
 // The whole file, or InputError when it cannot be read.
 std::string read_file(const std::string& path);

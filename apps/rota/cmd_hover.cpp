@@ -10,11 +10,13 @@
 #include "rota/io/hover_output.hpp"
 #include "rota/io/plots.hpp"
 #include "rota/io/section_output.hpp"
+#include "sweep_analyses.hpp"
 
 namespace rota::app {
 namespace {
 
 constexpr std::size_t kPrintedEigenvalues = 12;
+constexpr std::size_t kSweptEigenvalues = 12;  // the lowest, followed across a sweep
 constexpr double kStallWarningDeg = 12.0;  // a typical rotor airfoil's stall onset at low Mach
 
 void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
@@ -40,7 +42,7 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
     std::cout << fmt::format("{:>5} {:>6} {:>12.5f} {:>12.5f} {:>10.5f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}{}\n", i + 1,
                              ev[i].label, ev[i].s.real(), ev[i].s.imag(), ev[i].damping_ratio, p.flap, p.lag,
                              p.torsion, p.axial,
-                             ev[i].s.real() > h.stability.neutral_tolerance ? "  UNSTABLE" : "");
+                             ev[i].unstable() ? "  UNSTABLE" : "");
   }
   if (ev.size() > kPrintedEigenvalues)
     std::cout << fmt::format("({} more in result.json / eigenvalues.csv)\n", ev.size() - kPrintedEigenvalues);
@@ -48,6 +50,20 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
 }
 
 }  // namespace
+
+analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
+  const analysis::HoverAnalysis h = analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
+  const analysis::HoverResult& e = h.equilibrium;
+  const beam::NodeDeflection& t = e.equilibrium.tip;
+  analysis::SweepPoint p;
+  p.scalars = {{"collective_deg", e.collective_deg}, {"ct_over_sigma", e.ct_over_sigma}, {"inflow", e.inflow},
+               {"tip_u1", t.u1},  {"tip_u2", t.u2}, {"tip_u3", t.u3}, {"tip_twist", t.twist},
+               {"stable", h.stability.stable() ? 1.0 : 0.0}};
+  const auto& ev = h.stability.eigenvalues;
+  for (std::size_t i = 0; i < ev.size() && i < kSweptEigenvalues; ++i)
+    p.eigen.push_back({ev[i].label, ev[i].s.real(), ev[i].s.imag(), ev[i].damping_ratio, ev[i].shape});
+  return p;
+}
 
 int run_hover(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "sweep_analyses.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/version.hpp"
 #include "rota/io/blade_case.hpp"
@@ -77,6 +78,7 @@ int run(int argc, char** argv) {
   blade_command("static", "static equilibrium of the rotating blade: deflections, twist");
   CLI::App* modes = blade_command("modes", "free vibration of the rotating blade: frequencies, mode shapes");
   CLI::App* fan = blade_command("fan", "fan diagram: rotating frequencies against rotor speed");
+  blade_command("hover", "hover: aeroelastic equilibrium (trim, inflow, deflections) and stability eigenvalues");
   CLI::Option* modes_count = modes->add_option("--count", count, "number of modes (overrides modes.count)")
                                  ->check(CLI::Range(1, rota::io::kMaxModes));
   CLI::Option* fan_count = fan->add_option("--count", count, "number of modes (overrides modes.count)")
@@ -95,6 +97,33 @@ int run(int argc, char** argv) {
           ""))
       ->type_name("START:STOP:STEP");
 
+  rota::app::SweepOptions sw;
+  bool sweep_no_plots = false;
+  CLI::App* sweep = app.add_subcommand("sweep", "one analysis over values of a case parameter, modes followed by MAC");
+  sweep->add_option("CASE", sw.case_file, "case file (YAML) with a rotor and a blade")->required();
+  sweep->add_option("--param", sw.param, "the number to vary, a path in the case file: rotor.rpm, blade.stations.0.r, ...")
+      ->required();
+  sweep->add_option("--values", sw.values, "N equally spaced values from A to B (N = 1: A alone)")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              rota::app::parse_sweep_values(text);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          ""))
+      ->type_name("A:B:N");
+  sweep->add_option("--analysis", sw.analysis, "the analysis at each value (default: hover for a case with `hover`, else modes)")
+      ->check(CLI::IsMember(rota::app::sweep_analysis_names()));
+  sweep->add_flag("--json", sw.json, "print the result as one JSON document on stdout");
+  sweep->add_option("-o,--output", sw.out_dir, "write result.json, sweep.csv and plots into this directory");
+  sweep->add_flag("--no-plots", sweep_no_plots, "with -o: do not draw the PNG plots");
+  sweep->add_option("--threads", sw.threads, "points solved at once (default: the number of cores)")
+      ->check(CLI::Range(1, 256));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,6 +138,11 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("static")) return rota::app::run_static(bo);
   if (app.got_subcommand("modes")) return rota::app::run_modes(bo);
   if (app.got_subcommand("fan")) return rota::app::run_fan(bo);
+  if (app.got_subcommand("hover")) return rota::app::run_hover(bo);
+  if (app.got_subcommand("sweep")) {
+    sw.plots = !sweep_no_plots;
+    return rota::app::run_sweep(sw);
+  }
   so.plots = !no_plots;
   if (*order_opt) so.order = order;
   return rota::app::run_section(so);

@@ -115,7 +115,7 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
 
 bool StabilityResult::stable() const {
   return std::all_of(eigenvalues.begin(), eigenvalues.end(),
-                     [&](const Eigenvalue& e) { return e.s.real() <= neutral_tolerance; });
+                     [](const Eigenvalue& e) { return !e.unstable(); });
 }
 
 StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen::VectorXd& q,
@@ -152,7 +152,6 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
   A.bottomLeftCorner(nb, nb) = -lu.solve(Kr) / (Om * Om);
   A.bottomRightCorner(nb, nb) = -lu.solve(Cr) / Om;
   if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
-  out.neutral_tolerance = 1e-13 * A.cwiseAbs().colwise().sum().maxCoeff();
   NonsymmetricEigen es;
   try {
     es = nonsymmetric_eigen(A);

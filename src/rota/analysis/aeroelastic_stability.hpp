@@ -35,16 +35,18 @@ struct Eigenvalue {
   std::string label;          // "1L", "1F", "1T", ... by kinetic-energy participation
   Participation participation;
   Eigen::VectorXcd shape;     // blade dofs (free), largest dof real
+  // Re s > 1e-7 |s|. Smaller real parts are within the eigensolver's round-off: the shear modes
+  // of a full model, at 1e5 per rev, come out with real parts of either sign up to ~5e-8 |s|,
+  // while the low modes are accurate to ~1e-9 |s| (the full and modal solutions agree to that).
+  bool unstable() const { return s.real() > kNeutralRelative * std::abs(s); }
+  static constexpr double kNeutralRelative = 1e-7;
 };
 
 struct StabilityResult {
   std::vector<Eigenvalue> eigenvalues;  // one of each complex pair (Im >= 0), by |s|
   std::string method;                    // "full" or "modal"
   int basis = 0;                         // dofs or modes of the eigenproblem
-  // Real parts within this of zero are the eigensolver's round-off (it grows with the highest
-  // frequencies kept, ~1e-13 of the first-order matrix norm): neutral, neither stable nor unstable.
-  double neutral_tolerance = 0.0;
-  bool stable() const;  // no real part above neutral_tolerance
+  bool stable() const;  // no eigenvalue unstable()
 };
 
 // Throws ConvergenceError when the structural modes cannot be found (modal basis).

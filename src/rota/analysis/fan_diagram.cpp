@@ -4,6 +4,8 @@
 #include <future>
 #include <thread>
 
+#include "rota/analysis/mode_tracking.hpp"
+
 namespace rota::analysis {
 namespace {
 
@@ -59,21 +61,14 @@ FanResult fan_diagram(const beam::StructuralCase& c, const std::vector<double>& 
   }
   for (int k = 1; k < n; ++k) {
     const auto& modes = at[k].modes;
-    std::vector<bool> taken(modes.size(), false);
-    // greedy assignment by decreasing correlation
-    struct Pair { double mac; int branch, mode; };
-    std::vector<Pair> pairs;
+    Eigen::MatrixXd correlation(Eigen::Index(fan.branches.size()), Eigen::Index(modes.size()));
     for (int b = 0; b < int(fan.branches.size()); ++b)
-      for (int m = 0; m < int(modes.size()); ++m) pairs.push_back({mac(last[b], modes[m].shape, at[k].M), b, m});
-    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.mac > b.mac; });
-    std::vector<int> assigned(fan.branches.size(), -1);
-    std::vector<double> value(fan.branches.size(), 0.0);
-    for (const Pair& p : pairs)
-      if (assigned[p.branch] < 0 && !taken[p.mode]) assigned[p.branch] = p.mode, taken[p.mode] = true, value[p.branch] = p.mac;
+      for (int m = 0; m < int(modes.size()); ++m) correlation(b, m) = mac(last[b], modes[m].shape, at[k].M);
+    const std::vector<int> assigned = assign_by_correlation(correlation);
     for (int b = 0; b < int(fan.branches.size()); ++b) {
       const int m = assigned[b];
       fan.branches[b].frequency_hz.push_back(m >= 0 ? modes[m].frequency_hz : std::nan(""));
-      fan.branches[b].mac.push_back(value[b]);
+      fan.branches[b].mac.push_back(m >= 0 ? correlation(b, m) : 0.0);
       if (m >= 0) last[b] = modes[m].shape;
     }
   }

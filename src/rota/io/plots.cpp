@@ -68,4 +68,8 @@ bool draw_blade_plots(const std::filesystem::path& dir, const std::string& kind)
   return run_tool("plot_blade.py", {kind, dir.string()}, "the " + kind + " analysis");
 }
 
+bool draw_sweep_plots(const std::filesystem::path& dir) {
+  return run_tool("plot_sweep.py", {dir.string()}, "the sweep");
+}
+
 }  // namespace rota::io

@@ -21,4 +21,8 @@ bool draw_section_plots(const std::filesystem::path& dir, const std::string& nam
 // Like draw_section_plots, a failure is a warning and returns false.
 bool draw_blade_plots(const std::filesystem::path& dir, const std::string& kind);
 
+// Runs `/usr/bin/python3 TOOLS/plot_sweep.py DIR`, which reads DIR/sweep.csv and DIR/result.json
+// and writes the sweep plots (tools/plot_sweep.py lists them). A failure is a warning, as above.
+bool draw_sweep_plots(const std::filesystem::path& dir);
+
 }  // namespace rota::io

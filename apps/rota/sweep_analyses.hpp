@@ -1,0 +1,60 @@
+#pragma once
+// The analyses `rota sweep --analysis NAME` can repeat over the values of a parameter: each turns
+// one edited case, resolved into its structural model, into a sweep point (named scalars,
+// eigenvalues with their eigenvectors).
+//
+// To add one (e.g. `hover`):
+//   1. write, beside the command it belongs to (cmd_hover.cpp),
+//        analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
+//          const analysis::HoverAnalysis h =
+//              analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
+//          analysis::SweepPoint p;
+//          p.scalars = {{"collective_deg", h.equilibrium.collective_deg}, {"ct_over_sigma", ...}};
+//          for (const analysis::Eigenvalue& e : h.stability.eigenvalues)
+//            p.eigen.push_back({e.label, e.s.real(), e.s.imag(), e.damping_ratio, e.shape});
+//          return p;  // a ConvergenceError thrown here records the point as failed
+//        }
+//      It is called from several threads at once, each on its own run.
+//   2. declare it below, and add its line to the table in sweep_analyses.cpp, before `modes`:
+//        {"hover", "hover equilibrium and stability", "hover", hover_sweep_point, io::aeroelastic_case},
+//      The third field makes it the default of cases with a top-level `hover` key; the last one
+//      builds run.structure from the edited case (io::structural_case when left out).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cmd_common.hpp"
+#include "rota/analysis/sweep.hpp"
+
+namespace rota::app {
+
+struct SweepAnalysis {
+  using Structure = std::function<beam::StructuralCase(const io::Case&, const io::BladeSpec&)>;
+  std::string name;      // --analysis NAME
+  std::string what;      // one line, for the table's title
+  std::string case_key;  // the default for cases with this top-level key ("": never by key)
+  std::function<analysis::SweepPoint(const BladeRun&)> point;
+  // The structural model of the case (sections analysed, a uniform blade tuned); may throw
+  // ConvergenceError, which fails the point.
+  Structure structure = [](const io::Case& c, const io::BladeSpec& s) { return io::structural_case(c, s); };
+};
+
+// Every analysis, the defaults by key first.
+const std::vector<SweepAnalysis>& sweep_analyses();
+std::vector<std::string> sweep_analysis_names();
+// The analysis called `name`; InputError naming the known ones otherwise.
+const SweepAnalysis& sweep_analysis(const std::string& name);
+// Without --analysis: the first analysis whose case_key is in the case, else `modes`.
+const SweepAnalysis& default_sweep_analysis(const io::Case& c);
+
+// `modes`: eigenvalues 0 + i frequency per rev (Hz when the rotor does not turn), undamped, the
+// mode shapes as eigenvectors; scalars tip_u1, tip_u2, tip_u3, tip_twist of the equilibrium.
+analysis::SweepPoint modes_sweep_point(const BladeRun& run);
+// `hover`: the lowest 12 eigenvalues of the hover stability with their eigenvectors; scalars
+// collective_deg, ct_over_sigma, inflow, tip_u1, tip_u2, tip_u3, tip_twist, stable (1 or 0).
+analysis::SweepPoint hover_sweep_point(const BladeRun& run);
+// `static`: no eigenvalues; scalars tip_u1, tip_u2, tip_u3, tip_twist, tip_slope_flap,
+// tip_slope_lag and iterations (Newton, all load steps).
+analysis::SweepPoint static_sweep_point(const BladeRun& run);
+
+}  // namespace rota::app

@@ -1,0 +1,135 @@
+// Timing of one hover point and of a collective sweep (issue 4): the shipped single-cell composite
+// blade (examples/composite_blade_single_cell.yaml, a graphite/epoxy box spar whose section is
+// analysed once) cut to 10 straight elements + 1 swept-tip element (20 deg sweep), with a
+// BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective:
+//  - hover_point_full: coupled equilibrium (momentum inflow) + every eigenvalue of the full system;
+//  - hover_point_modal: the same with a 6-mode + 1 axial-mode basis;
+//  - collective_sweep_40/threads: 40 collectives 0 to 12 deg, full stability, on 1 and 2 threads;
+//  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
+//    central differences of the residual (counter max_rel_diff: their largest difference
+//    relative to the largest entry).
+// Targets (issue 4): a point under 20 ms, the sweep under 0.5 s on one core, near-linear speed-up.
+#include <benchmark/benchmark.h>
+
+#include "rota/analysis/hover_analysis.hpp"
+#include "rota/analysis/sweep.hpp"
+#include "rota/io/blade_case.hpp"
+
+namespace {
+
+using namespace rota;
+
+const beam::StructuralCase& composite_case() {
+  static const beam::StructuralCase c = [] {
+    const io::Case file = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_single_cell.yaml");
+    io::BladeSpec spec = io::required_blade(file);
+    spec.blade.elements = 10;
+    spec.blade.tip.sweep_deg = 20.0;
+    beam::StructuralCase s = io::structural_case(file, spec);
+    io::AeroSpec a;
+    a.aero.enabled = true;
+    a.aero.airfoil.semichord = 0.135;
+    a.lock_number = 5.5;
+    io::enable_aero(s, a);
+    return s;
+  }();
+  return c;
+}
+
+analysis::HoverOptions collective(double deg) {
+  analysis::HoverOptions o;
+  o.collective_deg = deg;
+  return o;
+}
+
+void BM_hover_point_full(benchmark::State& state) {
+  for (auto _ : state) {
+    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), {});
+    benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
+    state.counters["dofs"] = h.stability.basis;
+  }
+}
+
+void BM_hover_point_modal(benchmark::State& state) {
+  analysis::StabilityOptions so;
+  so.method = analysis::StabilityMethod::modal;
+  so.modes = 6;
+  so.axial_modes = 1;
+  for (auto _ : state) {
+    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), so);
+    benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
+  }
+}
+
+void BM_collective_sweep_40(benchmark::State& state) {
+  std::vector<double> values;
+  for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
+  const beam::StructuralCase& c = composite_case();
+  for (auto _ : state) {
+    const auto points = analysis::run_sweep(
+        values,
+        [&](double deg) {
+          const analysis::HoverAnalysis h = analysis::hover_analysis(c, collective(deg), {});
+          analysis::SweepPoint p;
+          p.scalars = {{"ct_over_sigma", h.equilibrium.ct_over_sigma}};
+          return p;
+        },
+        int(state.range(0)));
+    benchmark::DoNotOptimize(points.back().scalars);
+  }
+}
+
+struct Equilibrium {
+  std::optional<beam::BladeModel> model;
+  Eigen::VectorXd q;
+};
+const Equilibrium& equilibrium() {
+  static const Equilibrium e = [] {
+    analysis::HoverResult h = analysis::solve_hover(composite_case(), collective(8.0));
+    return Equilibrium{std::move(h.model), h.equilibrium.q};
+  }();
+  return e;
+}
+
+beam::Tangents differences(const beam::BladeModel& m, const Eigen::VectorXd& q) {
+  const int n = m.dofs();
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  beam::Tangents t;
+  t.K.resize(n, n), t.C.resize(n, n), t.M.resize(n, n);
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e(j) = 1.0;
+    const double h = 1e-7 * std::max(1.0, std::abs(q(j)));
+    t.K.col(j) = (m.residual(q + h * e, z, z) - m.residual(q - h * e, z, z)) / (2 * h);
+    t.C.col(j) = (m.residual(q, 1e-4 * e, z) - m.residual(q, -1e-4 * e, z)) / 2e-4;
+    t.M.col(j) = (m.residual(q, z, e) - m.residual(q, z, -e)) / 2.0;
+  }
+  return t;
+}
+
+double max_rel_diff(const beam::Tangents& a, const beam::Tangents& b) {
+  double d = 0;
+  for (auto [x, y] : {std::pair{&a.K, &b.K}, std::pair{&a.C, &b.C}, std::pair{&a.M, &b.M}})
+    d = std::max(d, (*x - *y).cwiseAbs().maxCoeff() / y->cwiseAbs().maxCoeff());
+  return d;
+}
+
+void BM_tangents_ad(benchmark::State& state) {
+  const Equilibrium& e = equilibrium();
+  for (auto _ : state) benchmark::DoNotOptimize(e.model->tangents(e.q).K(0, 0));
+  state.counters["max_rel_diff"] = max_rel_diff(e.model->tangents(e.q), differences(*e.model, e.q));
+}
+
+void BM_tangents_fd(benchmark::State& state) {
+  const Equilibrium& e = equilibrium();
+  for (auto _ : state) benchmark::DoNotOptimize(differences(*e.model, e.q).K(0, 0));
+}
+
+}  // namespace
+
+BENCHMARK(BM_hover_point_full)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_hover_point_modal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_collective_sweep_40)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_tangents_ad)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_tangents_fd)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

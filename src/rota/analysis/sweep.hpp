@@ -1,0 +1,60 @@
+#pragma once
+// Parameter sweeps: one analysis repeated over values of a parameter, the points solved in
+// parallel and independently (a point that does not converge is recorded, the others go on), and
+// the eigenvalues of the points followed across the sweep as branches by eigenvector correlation.
+// No I/O here: the caller says how to solve one point (apps/rota/cmd_sweep.cpp edits and re-reads
+// the case file) and writes the result (io/sweep_output.hpp).
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rota::analysis {
+
+// One eigenvalue of a point, per rev: s / Omega = real + i imag; damping_ratio = -real / |s|.
+struct SweepEigen {
+  std::string label;  // e.g. "1F"; names the branch when this is at the first converged point
+  double real_per_rev = 0.0;
+  double imag_per_rev = 0.0;
+  double damping_ratio = 0.0;
+  Eigen::VectorXcd vector;  // eigenvector (mode shape) in the model's dofs; only for tracking
+};
+
+struct SweepPoint {
+  double value = 0.0;  // of the swept parameter
+  bool ok = false;     // set by run_sweep: false when the point failed, `error` says why
+  std::string error;
+  std::vector<std::pair<std::string, double>> scalars;  // named results, e.g. {"tip_u3", 0.12}
+  std::vector<SweepEigen> eigen;                        // empty for analyses without eigenvalues
+};
+
+// One eigenvalue followed across the sweep; every vector has one entry per point, NaN at the
+// points that failed or where the branch found no match.
+struct SweepBranch {
+  std::string label;  // at the first converged point (made unique across branches)
+  std::vector<double> real_per_rev, imag_per_rev, damping_ratio;
+  std::vector<double> mac;  // correlation with the branch at the previous converged point (1 at the first)
+};
+
+// Solves point(values[k]) for every k on `threads` threads (<= 0: the hardware concurrency) and
+// returns the points in the order of `values`, each with its value and `ok` set (a point function
+// reports failure by throwing, never through `ok`). A point that throws
+// rota::ConvergenceError or rota::InputError is recorded as failed (ok = false, error = what())
+// and the sweep goes on; any other exception stops handing out points and is rethrown once the
+// running ones end. progress(done, total) is called after every point, from the worker threads
+// but never two at once. `point` must be safe to call concurrently.
+std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::function<SweepPoint(double)>& point,
+                                  int threads = 0, const std::function<void(int done, int total)>& progress = {});
+
+// The names of the scalars of the converged points, in order of first appearance.
+std::vector<std::string> scalar_names(const std::vector<SweepPoint>& points);
+// The scalar `name` of a point, NaN when the point does not have it.
+double scalar(const SweepPoint& point, const std::string& name);
+
+// The eigenvalues of the converged points followed as branches: one branch per eigenvalue of the
+// first converged point, matched at each next converged point by the MAC with the branch's
+// vector at the previous converged point (analysis/mode_tracking.hpp).
+std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points);
+
+}  // namespace rota::analysis

@@ -1,0 +1,79 @@
+#include "rota/io/sweep_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "rota/io/section_output.hpp"
+
+namespace rota::io {
+namespace {
+
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json series(const std::vector<double>& xs) {
+  Json out = Json::array();
+  for (double x : xs) out.push_back(number_or_null(x));
+  return out;
+}
+
+Json point_json(const analysis::SweepPoint& p) {
+  Json out = {{"value", p.value}, {"ok", p.ok}};
+  if (!p.ok) out["error"] = p.error;
+  Json scalars = Json::object();
+  for (const auto& [name, value] : p.scalars) scalars[name] = number_or_null(value);
+  out["scalars"] = scalars;
+  return out;
+}
+
+std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.12g}", x) : ""; }
+
+// A header field: quoted when it holds a separator or a quote.
+std::string field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+Json sweep_result_json(const std::vector<analysis::SweepPoint>& points,
+                       const std::vector<analysis::SweepBranch>& branches) {
+  Json values = Json::array(), pts = Json::array(), brs = Json::array();
+  for (const analysis::SweepPoint& p : points) {
+    values.push_back(p.value);
+    pts.push_back(point_json(p));
+  }
+  for (const analysis::SweepBranch& b : branches) {
+    brs.push_back({{"label", b.label},
+                   {"real_per_rev", series(b.real_per_rev)},
+                   {"imag_per_rev", series(b.imag_per_rev)},
+                   {"damping_ratio", series(b.damping_ratio)},
+                   {"mac", series(b.mac)}});
+  }
+  return {{"values", values}, {"points", pts}, {"branches", brs}};
+}
+
+void write_sweep_csv(const std::filesystem::path& dir, const std::vector<analysis::SweepPoint>& points,
+                     const std::vector<analysis::SweepBranch>& branches) {
+  const std::vector<std::string> names = analysis::scalar_names(points);
+  std::string t = "value,ok";
+  for (const std::string& n : names) t += "," + field(n);
+  for (const analysis::SweepBranch& b : branches) {
+    t += fmt::format(",{},{},{}", field(b.label + "_real"), field(b.label + "_imag"), field(b.label + "_zeta"));
+  }
+  t += "\n";
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const analysis::SweepPoint& p = points[k];
+    t += fmt::format("{},{}", cell(p.value), p.ok ? 1 : 0);
+    for (const std::string& n : names) t += "," + cell(analysis::scalar(p, n));
+    for (const analysis::SweepBranch& b : branches) {
+      t += fmt::format(",{},{},{}", cell(b.real_per_rev[k]), cell(b.imag_per_rev[k]), cell(b.damping_ratio[k]));
+    }
+    t += "\n";
+  }
+  write_file_atomic(dir / "sweep.csv", t);
+}
+
+}  // namespace rota::io

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <thread>
 
+#include "rota/analysis/mode_tracking.hpp"
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/beam/section_link.hpp"
@@ -111,26 +112,17 @@ ParametricStudy run_parametric_study(const std::string& parameter, const std::ve
   // Follow outward from the reference: each value is matched against its neighbour toward it.
   auto follow = [&](int k, int from) {
     const auto& modes = at[k].modes;
-    struct Pair {
-      double mac;
-      int branch, mode;
-    };
-    std::vector<Pair> pairs;
+    Eigen::MatrixXd c = Eigen::MatrixXd::Constant(nb, int(modes.size()), nan);  // NaN: no previous shape
     for (int b = 0; b < nb; ++b) {
       const int prev = chosen[std::size_t(b) * n + from];
       if (prev < 0) continue;
-      for (int m = 0; m < int(modes.size()); ++m)
-        pairs.push_back({mac(at[from].modes[prev].shape, modes[m].shape, at[k].M), b, m});
+      for (int m = 0; m < int(modes.size()); ++m) c(b, m) = mac(at[from].modes[prev].shape, modes[m].shape, at[k].M);
     }
-    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& c) { return a.mac > c.mac; });
-    std::vector<bool> taken(modes.size(), false);
-    for (const Pair& p : pairs) {
-      int& slot = chosen[std::size_t(p.branch) * n + k];
-      if (slot < 0 && !taken[p.mode]) {
-        slot = p.mode;
-        taken[p.mode] = true;
-        corr[std::size_t(p.branch) * n + k] = p.mac;
-      }
+    const std::vector<int> match = assign_by_correlation(c);
+    for (int b = 0; b < nb; ++b) {
+      if (match[b] < 0) continue;
+      chosen[std::size_t(b) * n + k] = match[b];
+      corr[std::size_t(b) * n + k] = c(b, match[b]);
     }
   };
   for (int k = ref + 1; k < n; ++k) follow(k, k - 1);

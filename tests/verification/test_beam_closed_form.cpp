@@ -180,7 +180,7 @@ TEST(BeamInvariance, RigidRotationProducesNoElasticForce) {
   ElementVector q = ElementVector::Zero();
   const double l = el.length;
   for (int end = 0; end < 2; ++end) {
-    const int b = end == 0 ? 0 : kNodeDofs + kMidDofs;
+    const int b = end == 0 ? 0 : int(kNodeDofs) + int(kMidDofs);
     const Eigen::Vector3d X(end * l, 0, 0), u = Q * X - X;
     q(b + kU) = u.x();
     q(b + kV) = u.y();
@@ -189,8 +189,8 @@ TEST(BeamInvariance, RigidRotationProducesNoElasticForce) {
     q(b + kWx) = Q(2, 0);
     q(b + kPhi) = phi;
   }
-  q(kNodeDofs + kMidU) = 0.5 * (Q(0, 0) - 1) * l;
-  q(kNodeDofs + kMidPhi) = phi;
+  q(int(kNodeDofs) + int(kMidU)) = 0.5 * (Q(0, 0) - 1) * l;
+  q(int(kNodeDofs) + int(kMidPhi)) = phi;
   const ElementVector r = el.residual(q, ElementVector::Zero(), ElementVector::Zero(), {0, 0, 0}, 0.0);
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9 * 1e6 * l);  // relative to EA x unit strain
 }
@@ -214,8 +214,12 @@ TEST(BeamFanDiagram, BranchesFollowTheModeShapesThroughACrossing) {
   }
   ASSERT_GT(f1F, f1L);  // crossed
   for (const auto& b : fan.branches) {
-    if (b.label == "1F") EXPECT_NEAR(b.frequency_hz.back() / f1F, 1.0, 1e-9);
-    if (b.label == "1L") EXPECT_NEAR(b.frequency_hz.back() / f1L, 1.0, 1e-9);
+    if (b.label == "1F") {
+      EXPECT_NEAR(b.frequency_hz.back() / f1F, 1.0, 1e-9);
+    }
+    if (b.label == "1L") {
+      EXPECT_NEAR(b.frequency_hz.back() / f1L, 1.0, 1e-9);
+    }
     EXPECT_GT(*std::min_element(b.mac.begin(), b.mac.end()), 0.9) << b.label;
   }
 }

@@ -191,7 +191,9 @@ AirloadResultant BladeModel::airload_resultant(const Eigen::VectorXd& q, bool gr
       for (int j = 0; j < int(kAeroIdx.size()); ++j) k[kAeroIdx[j]].d[j] = 1.0;
       const PointAirloads<D> r = point_airloads(k, rest, rest, p, e.air_at(p, air), *air.aero);
       const double w = e.weights[g];
-      if (!r.loads.reversed)
+      // outboard of 25 % R only: near the hub the inflow angle tends to 90 deg where a real blade
+      // has its root cut-out, so the stall warning would always fire there
+      if (!r.loads.reversed && p.radius > kStallCheckRadius * case_.rotor.radius)
         out.max_angle_of_attack =
             std::max(out.max_angle_of_attack, std::abs(std::atan2(-r.flow.U_zeta.v, r.flow.U_eta.v)));
       Vec3<double> F{r.force[0].v, r.force[1].v, r.force[2].v}, Mo{r.moment[0].v, r.moment[1].v, r.moment[2].v};

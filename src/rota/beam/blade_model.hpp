@@ -17,6 +17,7 @@ struct Tangents {
 };
 
 struct AirContext;
+constexpr double kStallCheckRadius = 0.25;  // r / R from which the angle of attack is watched
 
 // The airloads of one blade summed to the hub centre, rotating hub frame components (x outboard
 // at psi, y toward the leading edge, z up along the shaft), per blade.
@@ -24,7 +25,7 @@ struct AirloadResultant {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the hub centre
   Eigen::MatrixXd force_gradient;                    // d force / d q (3 x dofs), when asked
-  double max_angle_of_attack = 0.0;                  // largest |alpha_A| of the Gauss points (rad)
+  double max_angle_of_attack = 0.0;                  // largest |alpha_A| outboard of kStallCheckRadius R (rad)
 };
 
 // Deflection of one node of the mesh (blade frame translations; slopes and twist in the frame of

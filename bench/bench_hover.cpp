@@ -4,7 +4,8 @@
 // BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective:
 //  - hover_point_full: coupled equilibrium (momentum inflow) + every eigenvalue of the full system;
 //  - hover_point_modal: the same with a 6-mode + 1 axial-mode basis;
-//  - collective_sweep_40/threads: 40 collectives 0 to 12 deg, full stability, on 1 and 2 threads;
+//  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg, full (modal:0) or 6 + 1 mode
+//    (modal:1) stability, on 1 and 2 threads;
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
 //    central differences of the residual (counter max_rel_diff: their largest difference
 //    relative to the largest entry).
@@ -65,11 +66,17 @@ void BM_collective_sweep_40(benchmark::State& state) {
   std::vector<double> values;
   for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
   const beam::StructuralCase& c = composite_case();
+  analysis::StabilityOptions so;
+  if (state.range(1) == 1) {
+    so.method = analysis::StabilityMethod::modal;
+    so.modes = 6;
+    so.axial_modes = 1;
+  }
   for (auto _ : state) {
     const auto points = analysis::run_sweep(
         values,
         [&](double deg) {
-          const analysis::HoverAnalysis h = analysis::hover_analysis(c, collective(deg), {});
+          const analysis::HoverAnalysis h = analysis::hover_analysis(c, collective(deg), so);
           analysis::SweepPoint p;
           p.scalars = {{"ct_over_sigma", h.equilibrium.ct_over_sigma}};
           return p;
@@ -129,7 +136,11 @@ void BM_tangents_fd(benchmark::State& state) {
 
 BENCHMARK(BM_hover_point_full)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_hover_point_modal)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_collective_sweep_40)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_collective_sweep_40)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "modal"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_tangents_ad)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_fd)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,12 +2,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 #include <Spectra/SymEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <map>
 
+#include "rota/analysis/banded_solver.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -74,48 +76,136 @@ class ShiftedMassOperator {
   const Eigen::SparseMatrix<double>& M_;
 };
 
-// Lowest modes of the symmetric part (K + sigma M) x = (omega^2 + sigma) M x, through the
-// Cholesky factor of the shifted stiffness so that a singular M (massless dofs) is harmless.
-std::vector<RealMode> symmetric_modes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M, double sigma,
-                                      int keep) {
-  const Eigen::MatrixXd Ms = 0.5 * (M + M.transpose());
-  const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose()) + sigma * Ms;
-  const int n = int(K.rows());
+// The same operator with K + sigma M = P^T L L^T P factored as a band in the element order P
+// (the blade's finite-element couplings are local): each application is two banded triangular
+// solves and a banded product, without temporaries.
+class BandedShiftedMassOperator {
+ public:
+  using Scalar = double;
+  BandedShiftedMassOperator(const SymmetricBand& L, const SymmetricBand& M, const std::vector<int>& order)
+      : L_(L), M_(M), order_(order), t_(L.size()) {}
+  Eigen::Index rows() const { return L_.size(); }
+  Eigen::Index cols() const { return L_.size(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    std::copy(x_in, x_in + rows(), t_.data());
+    L_.solve_upper(t_.data());  // L^-T x
+    M_.multiply(t_.data(), y_out);
+    L_.solve_lower(y_out);
+  }
+  Eigen::VectorXd shape(const Eigen::VectorXd& z) const {
+    Eigen::VectorXd t = z;
+    L_.solve_upper(t.data());
+    Eigen::VectorXd x(t.size());
+    for (int p = 0; p < int(t.size()); ++p) x(order_[p]) = t(p);
+    return x;
+  }
+
+ private:
+  const SymmetricBand& L_;
+  const SymmetricBand& M_;
+  const std::vector<int>& order_;
+  mutable Eigen::VectorXd t_;
+};
+
+template <typename Op>
+std::vector<RealMode> lanczos_modes(Op& op, double sigma, int keep) {
+  const int n = int(op.rows());
   std::vector<RealMode> out;
-  if (n > 3 * keep + 20) {
-    const Eigen::SparseMatrix<double> Kss = Ks.sparseView(0.0, 0.0), Mss = Ms.sparseView(0.0, 0.0);
-    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(Kss);
-    if (llt.info() != Eigen::Success) not_positive_definite();
-    ShiftedMassOperator op(llt, Mss);
-    Spectra::SymEigsSolver<ShiftedMassOperator> eigs(op, keep, std::min(n, 2 * keep + 10));
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
-    if (eigs.info() == Spectra::CompInfo::Successful) {
-      const Eigen::VectorXd lam = eigs.eigenvalues();  // descending
-      const Eigen::MatrixXd Z = eigs.eigenvectors();
-      for (int i = 0; i < int(lam.size()); ++i) {
-        if (lam(i) <= 0) break;
-        RealMode m;
-        m.omega = std::sqrt(std::max(1.0 / lam(i) - sigma, 0.0));
-        m.x = op.shape(Z.col(i));
-        out.push_back(std::move(m));
-      }
+  Spectra::SymEigsSolver<Op> eigs(op, keep, std::min(n, 2 * keep + 10));
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
+  if (eigs.info() == Spectra::CompInfo::Successful) {
+    const Eigen::VectorXd lam = eigs.eigenvalues();  // descending
+    const Eigen::MatrixXd Z = eigs.eigenvectors();
+    for (int i = 0; i < int(lam.size()); ++i) {
+      if (lam(i) <= 0) break;
+      RealMode m;
+      m.omega = std::sqrt(std::max(1.0 / lam(i) - sigma, 0.0));
+      m.x = op.shape(Z.col(i));
+      out.push_back(std::move(m));
     }
   }
-  if (out.empty()) out = dense_modes(Ks, Ms, sigma, keep);
-  for (RealMode& m : out) m.x /= std::sqrt(m.x.dot(M * m.x));
   return out;
 }
 
-Participation participation(const beam::BladeModel& model, const Eigen::MatrixXd& M, const Eigen::VectorXd& x) {
+// The tangent matrices as sparse matrices (exact: every nonzero kept), for the products.
+struct SparseTangents {
+  Eigen::SparseMatrix<double> K, C, M;
+  explicit SparseTangents(const beam::Tangents& t) : K(sparse_nonzeros(t.K)), M(sparse_nonzeros(t.M)) {
+    if (t.C.size() != 0) C = sparse_nonzeros(t.C);
+  }
+};
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Phi^T A Phi for a sparse A: A Phi with the rows of Phi contiguous, so that each nonzero of A
+// adds a scaled row (vectorized over the basis), then one dense product.
+Eigen::MatrixXd project(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& Phi, const RowMatrix& PhiRows) {
+  RowMatrix Y = RowMatrix::Zero(Phi.rows(), Phi.cols());
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) Y.row(it.row()) += it.value() * PhiRows.row(j);
+  return Phi.transpose() * Y;
+}
+
+// Lowest modes of the symmetric part (K + sigma M) x = (omega^2 + sigma) M x, through the
+// Cholesky factor of the shifted stiffness so that a singular M (massless dofs) is harmless.
+std::vector<RealMode> symmetric_modes(const beam::BladeModel& model, const beam::Tangents& t,
+                                      const SparseTangents& sp, double sigma, int keep) {
+  const int n = int(t.K.rows());
+  std::vector<RealMode> out;
+  if (n > 3 * keep + 20) {
+    // banded in the element order when the band is narrow (it is for the blade's own tangents)
+    const std::vector<int> order = n == model.dofs() ? element_band_ordering(model) : std::vector<int>{};
+    std::vector<int> pos(n);
+    for (int p = 0; p < n; ++p) pos[order.empty() ? p : order[p]] = p;
+    const int kd =
+        order.empty() ? n : std::max(SymmetricBand::half_width(sp.K, pos), SymmetricBand::half_width(sp.M, pos));
+    if (3 * kd < n) {
+      SymmetricBand L(n, kd), Mb(n, kd);
+      L.add_symmetric_part(sp.K, 1.0, pos);
+      L.add_symmetric_part(sp.M, sigma, pos);
+      Mb.add_symmetric_part(sp.M, 1.0, pos);
+      if (!L.factor()) not_positive_definite();
+      BandedShiftedMassOperator op(L, Mb, order);
+      out = lanczos_modes(op, sigma, keep);
+    } else {
+      const Eigen::SparseMatrix<double> Mss = 0.5 * (sp.M + Eigen::SparseMatrix<double>(sp.M.transpose()));
+      const Eigen::SparseMatrix<double> Kss =
+          0.5 * (sp.K + Eigen::SparseMatrix<double>(sp.K.transpose())) + sigma * Mss;
+      Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(Kss);
+      if (llt.info() != Eigen::Success) not_positive_definite();
+      ShiftedMassOperator op(llt, Mss);
+      out = lanczos_modes(op, sigma, keep);
+    }
+  }
+  if (out.empty()) {
+    const Eigen::MatrixXd Ms = 0.5 * (t.M + t.M.transpose());
+    const Eigen::MatrixXd Ks = 0.5 * (t.K + t.K.transpose()) + sigma * Ms;
+    out = dense_modes(Ks, Ms, sigma, keep);
+  }
+  for (RealMode& m : out) m.x /= std::sqrt(m.x.dot(sp.M * m.x));
+  return out;
+}
+
+// Kinetic-energy share x_f^T M x_f of each field f (x_f: x on the dofs of f), in one pass over M.
+Participation participation(const beam::BladeModel& model, const Eigen::SparseMatrix<double>& M,
+                            const Eigen::VectorXd& x) {
   const auto& fields = model.dof_fields();
-  auto energy = [&](DofField f) {
-    Eigen::VectorXd xf = Eigen::VectorXd::Zero(x.size());
-    for (int i = 0; i < x.size(); ++i)
-      if (fields[i] == f) xf(i) = x(i);
-    return std::abs(xf.dot(M * xf));
+  auto slot = [](DofField f) {
+    return f == DofField::flap      ? 0
+           : f == DofField::lag     ? 1
+           : f == DofField::torsion ? 2
+           : f == DofField::axial   ? 3
+                                    : -1;
   };
-  Participation p{energy(DofField::flap), energy(DofField::lag), energy(DofField::torsion), energy(DofField::axial)};
+  double e[4] = {0, 0, 0, 0};  // flap, lag, torsion, axial
+  for (int j = 0; j < M.outerSize(); ++j) {
+    const int sj = slot(fields[j]);
+    if (sj < 0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(M, j); it; ++it)
+      if (fields[it.row()] == fields[j]) e[sj] += x(it.row()) * it.value() * x(j);
+  }
+  Participation p{std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3])};
   const double s = p.flap + p.lag + p.torsion + p.axial;
   if (s > 0) p.flap /= s, p.lag /= s, p.torsion /= s, p.axial /= s;
   return p;
@@ -127,7 +217,7 @@ char dominant(const Participation& p) {
 }
 
 // Mode data from a real shape vector: node values, normalization, sign.
-Mode make_mode(const beam::BladeModel& model, const Eigen::MatrixXd& M, Eigen::VectorXd x, double omega) {
+Mode make_mode(const beam::BladeModel& model, const Eigen::SparseMatrix<double>& M, Eigen::VectorXd x, double omega) {
   Mode m;
   m.participation = participation(model, M, x);
   const char f = dominant(m.participation);
@@ -157,24 +247,28 @@ std::vector<Mode> modes_from_tangents(const beam::BladeModel& model, const beam:
   const double ratio = t.K.diagonal().cwiseAbs().maxCoeff() / std::max(t.M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
   const double sigma = Om > 0 ? Om * Om : 1e-8 * ratio;
   const int basis = std::min(n, std::max(2 * o.count + 6, 24));
-  std::vector<RealMode> real = symmetric_modes(t.K, t.M, sigma, basis);
+  const SparseTangents sp(t);
+  std::vector<RealMode> real = symmetric_modes(model, t, sp, sigma, basis);
   std::vector<Mode> modes;
   if (!o.gyroscopic || Om == 0.0 || t.C.size() == 0) {
-    for (int i = 0; i < int(real.size()) && i < o.count; ++i) modes.push_back(make_mode(model, t.M, real[i].x, real[i].omega));
+    for (int i = 0; i < int(real.size()) && i < o.count; ++i)
+      modes.push_back(make_mode(model, sp.M, real[i].x, real[i].omega));
   } else {
     // Coriolis coupling on the basis of the symmetric modes: a quadratic eigenproblem, solved in
     // first-order form; the basis is much larger than the modes reported.
     const int nb = int(real.size());
     Eigen::MatrixXd Phi(n, nb);
     for (int i = 0; i < nb; ++i) Phi.col(i) = real[i].x;
-    const Eigen::MatrixXd Kr = Phi.transpose() * t.K * Phi, Cr = Phi.transpose() * t.C * Phi,
-                          Mr = Phi.transpose() * t.M * Phi;
+    const RowMatrix PhiRows = Phi;
+    const Eigen::MatrixXd Kr = project(sp.K, Phi, PhiRows), Cr = project(sp.C, Phi, PhiRows),
+                          Mr = project(sp.M, Phi, PhiRows);
     const Eigen::MatrixXd Minv = Mr.inverse();
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
     A.topRightCorner(nb, nb).setIdentity();
     A.bottomLeftCorner(nb, nb) = -Minv * Kr;
     A.bottomRightCorner(nb, nb) = -Minv * Cr;
     Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+    const Eigen::MatrixXcd V = es.eigenvectors();  // assembled from the Schur form at each call
     struct Root {
       double omega;
       Eigen::VectorXcd z;
@@ -183,7 +277,7 @@ std::vector<Mode> modes_from_tangents(const beam::BladeModel& model, const beam:
     for (int i = 0; i < 2 * nb; ++i) {
       const std::complex<double> s = es.eigenvalues()(i);
       if (s.imag() < 0 || (s.imag() == 0 && s.real() > 0)) continue;  // one of each pair
-      roots.push_back({std::abs(s), es.eigenvectors().col(i).head(nb)});
+      roots.push_back({std::abs(s), V.col(i).head(nb)});
     }
     std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.omega < b.omega; });
     for (int i = 0; i < int(roots.size()) && i < o.count; ++i) {
@@ -191,7 +285,7 @@ std::vector<Mode> modes_from_tangents(const beam::BladeModel& model, const beam:
       Eigen::Index k;
       xc.cwiseAbs().maxCoeff(&k);
       xc *= std::polar(1.0, -std::arg(xc(k)));  // rotate so that the largest dof is real
-      modes.push_back(make_mode(model, t.M, xc.real(), roots[i].omega));
+      modes.push_back(make_mode(model, sp.M, xc.real(), roots[i].omega));
     }
   }
   std::map<char, int> count;

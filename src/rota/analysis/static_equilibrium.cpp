@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rota/analysis/banded_solver.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -68,13 +69,15 @@ struct AxialBlock {
 };
 
 // Newton from q at the model's current load factor, with a backtracking line search on |R|.
+// `start_R`, `start_K`: the residual and the tangent at the starting q when already known (the
+// first load step starts where the force scale was measured); R: the residual at the final q.
 StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double force_scale,
-                   const StaticOptions& o, std::vector<double>& history) {
+                   const StaticOptions& o, std::vector<double>& history, BandedLU& lu,
+                   const Eigen::VectorXd* start_R, const Eigen::MatrixXd* start_K, Eigen::VectorXd& R) {
   StepOutcome out;
-  Eigen::VectorXd R = model.residual(q);
+  R = start_R ? *start_R : model.residual(q);
   double norm = R.norm();
 
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   AxialBlock axial(model);
   bool rebuild = true;      // factor the tangent at the current q before the next step
   double previous = norm;   // |R| before the last step
@@ -88,7 +91,10 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     if (norm > 0.1 * previous) rebuild = true;
     const bool exact = rebuild;
     if (rebuild) {
-      const Eigen::MatrixXd K = model.stiffness(q);
+      Eigen::MatrixXd assembled;
+      if (!start_K) assembled = model.stiffness(q);
+      const Eigen::MatrixXd& K = start_K ? *start_K : assembled;
+      start_K = nullptr;
       lu.compute(K);
       axial.factor(K);
     }
@@ -136,15 +142,21 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
   model.set_load_factor(1.0);
   // force scale: the full load on the undeformed blade, and the elastic forces of a unit-size
   // deflection so that an unloaded blade still has a meaningful tolerance
-  const double load_norm = model.residual(q).norm();
-  const double force_scale = std::max(load_norm, 1e-12 * model.stiffness(q).diagonal().cwiseAbs().maxCoeff());
+  const Eigen::VectorXd R0 = model.residual(q);
+  const double load_norm = R0.norm();
+  const Eigen::MatrixXd K0 = model.stiffness(q);
+  const double force_scale = std::max(load_norm, 1e-12 * K0.diagonal().cwiseAbs().maxCoeff());
+  BandedLU lu(element_band_ordering(model));
+  Eigen::VectorXd R;  // at the last Newton iterate
 
   double done = 0.0, step = 1.0;
   while (done < 1.0) {
     const double target = std::min(1.0, done + step);
     model.set_load_factor(target);
     Eigen::VectorXd trial = q;
-    const StepOutcome s = newton(model, trial, force_scale, o, res.residual_history);
+    const bool first = done == 0.0 && target == 1.0;  // from q = 0 at the full load: R0, K0 hold
+    const StepOutcome s = newton(model, trial, force_scale, o, res.residual_history, lu, first ? &R0 : nullptr,
+                                 first ? &K0 : nullptr, R);
     res.iterations += s.iterations;
     if (s.converged) {
       q = trial;
@@ -165,7 +177,7 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
   }
   model.set_load_factor(1.0);
   res.q = q;
-  res.residual_norm = model.residual(q).norm();
+  res.residual_norm = R.norm();  // the last Newton step ended at the full load, at q
   res.stations = model.deflections(q);
   res.tip = res.stations.back();
   return res;

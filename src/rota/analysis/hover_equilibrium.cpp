@@ -67,13 +67,17 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
   const double sigma = rotor_parameters(beam::BladeModel(c)).solidity;
   HoverOptions o = options;
   if (o.thrust_coefficient) o.ct_over_sigma = *o.thrust_coefficient / sigma;
-  const Unknowns u{o.inflow != InflowModel::prescribed, o.ct_over_sigma.has_value()};
+  // With a thrust target the momentum inflow is known beforehand, sqrt(C_T / 2): it is then not an
+  // unknown (and at C_T = 0 its equation would be singular together with the thrust equation).
+  const bool trim = o.ct_over_sigma.has_value();
+  const Unknowns u{o.inflow != InflowModel::prescribed && !trim, trim};
   const double a = c.aero.airfoil.lift_slope;
   double theta = o.collective_deg ? *o.collective_deg
                  : o.ct_over_sigma ? rigid_blade_collective_deg(c, *o.ct_over_sigma, sigma)
                                    : c.rotor.collective_deg;
   // starting inflow: momentum theory with the rigid-blade thrust of the pitch at 0.75 R
   double lam = o.prescribed_inflow;
+  if (trim && o.inflow != InflowModel::prescribed) lam = aero::momentum_inflow(*o.ct_over_sigma * sigma);
   if (u.inflow) {
     const double th75 = theta * kDeg + beam::pretwist_at(c.blade.pretwist, 0.75 * c.rotor.radius).first;
     // 2 lambda^2 = sigma (a / 2)(theta_75 / 3 - lambda / 2), odd in the pitch
@@ -163,7 +167,12 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
       const Equations et = evaluate(mt, qt, false);
       const double gl = u.inflow ? 2.0 * lt * std::abs(lt) - et.ct : 0.0;
       const double gt = u.collective ? et.ct / sigma - *o.ct_over_sigma : 0.0;
-      if (merit(et.R.norm(), gl, gt) < m0 || ls == 11) {
+      const double mt_ = merit(et.R.norm(), gl, gt);
+      if (ls == 11 && !(mt_ < m0) && !std::isfinite(mt_))
+        throw ConvergenceError(fmt::format(
+            "hover: the coupled Newton step gives no finite residual (|R| = {:.3e} of {:.3e} before it); "
+            "try a smaller collective or thrust", rnorm, force_scale));
+      if (mt_ < m0 || ls == 11) {
         q = qt, lam = lt, theta = tt;
         if (rebuilt) model = std::move(*rebuilt);
         break;

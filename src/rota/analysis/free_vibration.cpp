@@ -10,6 +10,7 @@
 #include <map>
 
 #include "rota/analysis/banded_solver.hpp"
+#include "rota/analysis/mode_labels.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -205,22 +206,14 @@ Participation participation(const beam::BladeModel& model, const Eigen::SparseMa
     for (Eigen::SparseMatrix<double>::InnerIterator it(M, j); it; ++it)
       if (fields[it.row()] == fields[j]) e[sj] += x(it.row()) * it.value() * x(j);
   }
-  Participation p{std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3])};
-  const double s = p.flap + p.lag + p.torsion + p.axial;
-  if (s > 0) p.flap /= s, p.lag /= s, p.torsion /= s, p.axial /= s;
-  return p;
-}
-
-char dominant(const Participation& p) {
-  const double m = std::max({p.flap, p.lag, p.torsion, p.axial});
-  return m == p.flap ? 'F' : m == p.lag ? 'L' : m == p.torsion ? 'T' : 'A';
+  return normalized({std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3])});
 }
 
 // Mode data from a real shape vector: node values, normalization, sign.
 Mode make_mode(const beam::BladeModel& model, const Eigen::SparseMatrix<double>& M, Eigen::VectorXd x, double omega) {
   Mode m;
   m.participation = participation(model, M, x);
-  const char f = dominant(m.participation);
+  const char f = dominant_field(m.participation);
   auto nodes = model.deflections(x);
   double big = 0.0;
   for (const auto& d : nodes) {

@@ -14,8 +14,11 @@ Participation participation(const beam::BladeModel& model, const Eigen::MatrixXd
       if (fields[i] == f) xf(i) = x(i);
     return std::abs(xf.dot(M * xf));  // x^H M x
   };
-  Participation p{energy(beam::DofField::flap), energy(beam::DofField::lag), energy(beam::DofField::torsion),
-                  energy(beam::DofField::axial)};
+  return normalized({energy(beam::DofField::flap), energy(beam::DofField::lag), energy(beam::DofField::torsion),
+                     energy(beam::DofField::axial)});
+}
+
+Participation normalized(Participation p) {
   const double s = p.flap + p.lag + p.torsion + p.axial;
   if (s > 0) p.flap /= s, p.lag /= s, p.torsion /= s, p.axial /= s;
   return p;

@@ -13,6 +13,8 @@ namespace rota::analysis {
 
 Participation participation(const beam::BladeModel& model, const Eigen::MatrixXd& M, const Eigen::VectorXcd& x);
 char dominant_field(const Participation& p);
+// The energies scaled to shares that sum to 1 (unchanged when all are zero).
+Participation normalized(Participation p);
 // "1F", "1L", "2F", ... for letters given in ascending frequency order.
 std::vector<std::string> numbered_labels(const std::vector<char>& letters);
 

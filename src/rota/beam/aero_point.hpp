@@ -42,8 +42,9 @@ PointAirloads<T> point_airloads(const Locals<T>& k, const Locals<T>& kd, const L
     const int j = (i + 1) % 3, l = (i + 2) % 3;
     const T om_x_pos = p.omega[j] * pos[l].c0 - p.omega[l] * pos[j].c0;
     const T om_x_vel = p.omega[j] * pos[l].rate() - p.omega[l] * pos[j].rate();
-    U[i] = pos[i].rate() + om_x_pos - air.velocity[i];
-    Ud[i] = pos[i].acceleration() + om_x_vel - air.rate[i];
+    const T omd_x_pos = p.omega_dot[j] * pos[l].c0 - p.omega_dot[l] * pos[j].c0;
+    U[i] = pos[i].rate() + om_x_pos + p.velocity_offset[i] - air.velocity[i];
+    Ud[i] = pos[i].acceleration() + om_x_vel + omd_x_pos + p.velocity_offset_rate[i] - air.rate[i];
   }
   PointAirloads<T> r;
   aero::SectionFlow<T>& f = r.flow;
@@ -55,6 +56,9 @@ PointAirloads<T> point_airloads(const Locals<T>& k, const Locals<T>& kd, const L
     // rotation rate of the section about e_x' relative to the rotating frame: e_eta'_dot . e_zeta'
     f.theta_dot += e[1][i].rate() * e[2][i].c0;
     f.theta_ddot += e[1][i].acceleration() * e[2][i].c0 + e[1][i].rate() * e[2][i].rate();
+    // the control pitch rate about i_b, projected on the section axis (MODEL 5.24-5.29)
+    f.theta_dot += p.pitch_rate * p.pitch_axis[i] * e[0][i].c0;
+    f.theta_ddot += p.pitch_acceleration * p.pitch_axis[i] * e[0][i].c0 + p.pitch_rate * p.pitch_axis[i] * e[0][i].rate();
   }
   f.reversed = air.reverse_region;
   r.loads = aero::section_loads(f, a.airfoil, a.air_density, a.apparent_mass, a.reverse_flow);
@@ -67,9 +71,7 @@ PointAirloads<T> point_airloads(const Locals<T>& k, const Locals<T>& kd, const L
 
 // Generalized forces (residual convention: minus the virtual work) of the airloads at a point.
 template <typename T>
-Locals<T> aero_point_forces(const Locals<T>& k, const Locals<T>& kd, const Locals<T>& kdd, const PointData& p,
-                            const AirAtPoint& air, const aero::AeroInput& a) {
-  const PointAirloads<T> r = point_airloads(k, kd, kdd, p, air, a);
+Locals<T> aero_generalized_forces(const PointAirloads<T>& r, const Locals<T>& k, const PointData& p) {
   Locals<T> f;
   f.fill(T(0.0));
   f[kLu] = -r.force[0];
@@ -87,6 +89,12 @@ Locals<T> aero_point_forces(const Locals<T>& k, const Locals<T>& kd, const Local
     f[tv[i]] -= r.loads.moment * twist;
   }
   return f;
+}
+
+template <typename T>
+Locals<T> aero_point_forces(const Locals<T>& k, const Locals<T>& kd, const Locals<T>& kdd, const PointData& p,
+                            const AirAtPoint& air, const aero::AeroInput& a) {
+  return aero_generalized_forces(point_airloads(k, kd, kdd, p, air, a), k, p);
 }
 
 struct AeroTangents {

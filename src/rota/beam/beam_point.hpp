@@ -21,6 +21,14 @@ struct PointData {
   Vec3<double> origin{};   // element inboard node from the hub centre, element components
   Vec3<double> omega{};    // rotor angular velocity, element components
   Vec3<double> force{};    // applied distributed force per length, element components
+  // Motion of the element frame beyond the steady spin: the blade pitching at theta_p(t) about
+  // i_b through the root (MODEL 4.3), element components; all zero at constant pitch.
+  Vec3<double> omega_dot{};             // rate of the components of omega (= angular acceleration)
+  Vec3<double> accel_offset{};          // a_root - omega x (omega x root) - omega_dot x root
+  Vec3<double> velocity_offset{};       // v_root - omega x root = -theta_p_dot i_b x root
+  Vec3<double> velocity_offset_rate{};  // rate of its components
+  Vec3<double> pitch_axis{};            // i_b
+  double pitch_rate = 0.0, pitch_acceleration = 0.0;  // theta_p_dot, theta_p_ddot
 };
 
 // Section strains in the section solver's order, then the warping measures:
@@ -68,9 +76,74 @@ std::array<Vec3<T>, 4> section_basis(const Locals<T>& k, const PointData& p) {
   return b;
 }
 
+
 template <typename T>
 Vec3<T> cross(const Vec3<double>& a, const Vec3<T>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The section's mass moments over the position basis: M[j][l] = integral of rho c_j c_l, with
+// c = (1, eta, zeta, Psi).
+using SectionMass = std::array<std::array<double, 4>, 4>;
+inline SectionMass section_mass(const BeamSection& s) {
+  return {{{s.mass, s.mass * s.mass_offset[0], s.mass * s.mass_offset[1], 0.0},
+           {s.mass * s.mass_offset[0], s.I_zetazeta, s.I_etazeta, 0.0},
+           {s.mass * s.mass_offset[1], s.I_etazeta, s.I_etaeta, 0.0},
+           {0.0, 0.0, 0.0, s.warping_mass}}};
+}
+
+// The section's position basis (b0 a position from the hub centre, b1..b3 directions) and the
+// absolute accelerations of its parts, from a time jet through the kinematics.
+template <typename T>
+struct SectionMotion {
+  std::array<Vec3<T>, 4> pos, acc;
+};
+
+template <typename T>
+SectionMotion<T> section_motion(const Locals<T>& k, const Locals<T>& kd, const Locals<T>& kdd, const PointData& p) {
+  using J = Jet<T>;
+  Locals<J> kj;
+  for (int i = 0; i < kLocals; ++i) kj[i] = J::motion(k[i], kd[i], kdd[i]);
+  const std::array<Vec3<J>, 4> bj = section_basis(kj, p);
+  SectionMotion<T> m;
+  for (int j = 0; j < 4; ++j) {
+    Vec3<T> vel, a;
+    for (int i = 0; i < 3; ++i) {
+      m.pos[j][i] = bj[j][i].c0;
+      vel[i] = bj[j][i].rate();
+      a[i] = bj[j][i].acceleration();
+    }
+    // absolute acceleration in the frame turning at omega (with angular acceleration omega_dot
+    // when the blade pitches; the root is the pitch axis' fixed point)
+    const Vec3<T> cv = cross(p.omega, vel);
+    const Vec3<T> cp = cross(p.omega, m.pos[j]);
+    const Vec3<T> ccp = cross(p.omega, cp);
+    const Vec3<T> ap = cross(p.omega_dot, m.pos[j]);
+    for (int i = 0; i < 3; ++i) m.acc[j][i] = a[i] + 2.0 * cv[i] + ccp[i] + ap[i];
+    if (j == 0)
+      for (int i = 0; i < 3; ++i) m.acc[j][i] += p.accel_offset[i];
+  }
+  return m;
+}
+
+// The d'Alembert force and moment (about the hub centre) of the section per unit span, element
+// components: -integral of rho a and of rho X x a over the section (force summation, MODEL 9.7).
+template <typename T>
+std::pair<Vec3<T>, Vec3<T>> section_inertia_loads(const SectionMotion<T>& m, const BeamSection& s) {
+  const SectionMass M = section_mass(s);
+  Vec3<T> F{T(0.0), T(0.0), T(0.0)}, Mo{T(0.0), T(0.0), T(0.0)};
+  for (int j = 0; j < 4; ++j)
+    for (int l = 0; l < 4; ++l) {
+      if (M[j][l] == 0.0) continue;
+      const Vec3<T>& a = m.acc[l];
+      const Vec3<T>& x = m.pos[j];
+      if (j == 0)
+        for (int c = 0; c < 3; ++c) F[c] -= M[0][l] * a[c];
+      Mo[0] -= M[j][l] * (x[1] * a[2] - x[2] * a[1]);
+      Mo[1] -= M[j][l] * (x[2] * a[0] - x[0] * a[2]);
+      Mo[2] -= M[j][l] * (x[0] * a[1] - x[1] * a[0]);
+    }
+  return {F, Mo};
 }
 
 // Generalized forces f_i = dW/dk_i + (inertia) - (applied), the integrand of the element residual.
@@ -99,35 +172,13 @@ Locals<T> point_forces(const Locals<T>& k, const Locals<T>& kd, const Locals<T>&
 
   const std::array<Vec3<D>, 4> b = section_basis(kk, p);  // values and d/dk
   if (inertial) {
-    // velocities and accelerations of the basis vectors from a time jet through the kinematics
-    using J = Jet<T>;
-    Locals<J> kj;
-    for (int i = 0; i < kLocals; ++i) kj[i] = J::motion(k[i], kd[i], kdd[i]);
-    const std::array<Vec3<J>, 4> bj = section_basis(kj, p);
-    const BeamSection& s = p.section;
-    const double M[4][4] = {{s.mass, s.mass * s.mass_offset[0], s.mass * s.mass_offset[1], 0.0},
-                            {s.mass * s.mass_offset[0], s.I_zetazeta, s.I_etazeta, 0.0},
-                            {s.mass * s.mass_offset[1], s.I_etazeta, s.I_etaeta, 0.0},
-                            {0.0, 0.0, 0.0, s.warping_mass}};
-    std::array<Vec3<T>, 4> acc;
-    for (int j = 0; j < 4; ++j) {
-      Vec3<T> pos, vel, a;
-      for (int i = 0; i < 3; ++i) {
-        pos[i] = bj[j][i].c0;
-        vel[i] = bj[j][i].rate();
-        a[i] = bj[j][i].acceleration();
-      }
-      // absolute acceleration in the frame turning at the constant omega
-      const Vec3<T> cv = cross(p.omega, vel);
-      const Vec3<T> cp = cross(p.omega, pos);
-      const Vec3<T> ccp = cross(p.omega, cp);
-      for (int i = 0; i < 3; ++i) acc[j][i] = a[i] + 2.0 * cv[i] + ccp[i];
-    }
+    const SectionMotion<T> m = section_motion(k, kd, kdd, p);
+    const SectionMass M = section_mass(p.section);
     for (int j = 0; j < 4; ++j)
       for (int l = 0; l < 4; ++l) {
         if (M[j][l] == 0.0) continue;
         for (int c = 0; c < 3; ++c)
-          for (int i = 0; i < kLocals; ++i) f[i] += M[j][l] * acc[j][c] * b[l][c].d[i];
+          for (int i = 0; i < kLocals; ++i) f[i] += M[j][l] * m.acc[j][c] * b[l][c].d[i];
       }
   }
   for (int c = 0; c < 3; ++c)

@@ -104,6 +104,8 @@ AirAtPoint BladeModel::Element::air_at(const PointData& p, const AirContext& c) 
   AirAtPoint a;
   a.velocity = mul(from_rotating, v);
   a.rate = mul(from_rotating, vd);
+  const Vec3<double> turn = mul(from_rotating_rate, v);  // the frame pitching under the air
+  for (int i = 0; i < 3; ++i) a.rate[i] += turn[i];
   a.reverse_region = rr + mu * sp < 0.0;
   return a;
 }

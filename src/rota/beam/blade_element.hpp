@@ -35,6 +35,7 @@ struct BladeModel::Element {
   double s0 = 0.0;              // arc length of the inboard node from the blade root
   Mat3<double> frame{};         // T_eb: element <- blade frame
   Mat3<double> from_rotating{}; // element <- rotating hub frame (includes precone and collective)
+  Mat3<double> from_rotating_rate{};  // its time derivative (a pitching blade)
   Vec3<double> origin_blade{};  // inboard node from the blade root, blade components
   std::array<int, kElementDofs> full{};  // index of each local dof in the full dof vector
   bool junction = false;        // inboard node given by the junction map

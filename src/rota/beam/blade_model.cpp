@@ -14,6 +14,7 @@ double RotorInput::omega() const { return rpm * 2.0 * M_PI / 60.0; }
 
 BladeModel::BladeModel(const StructuralCase& c) : case_(c) {
   omega_ = c.rotor.omega();
+  pitch_.angle = c.rotor.collective_deg * M_PI / 180.0;
   build_mesh();
 }
 BladeModel::~BladeModel() = default;

@@ -4,6 +4,7 @@
 // the one residual R(q, q_dot, q_ddot) = 0 of its equations of motion in the rotating frame, with
 // its exact tangents from automatic differentiation (MODEL.md 7).
 #include <Eigen/Dense>
+#include <array>
 #include <vector>
 
 #include "rota/aero/airfoil.hpp"
@@ -38,6 +39,29 @@ struct NodeDeflection {
   double twist = 0.0, slope_flap = 0.0, slope_lag = 0.0;  // rad
 };
 
+// The control pitch of the blade at one instant, about i_b through the root (forward flight:
+// theta_p(psi) = theta_0 + theta_1c cos psi + theta_1s sin psi): rad, rad/s, rad/s^2.
+struct PitchMotion {
+  double angle = 0.0, rate = 0.0, acceleration = 0.0;
+};
+
+// The loads the blade applies to the hub, by force summation of its distributed inertial
+// (d'Alembert), aerodynamic and applied loads along the deformed blade (MODEL.md 9.7-9.8):
+// force and moment about the hub centre, rotating hub frame components.
+struct RootLoads {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+};
+
+// The residual and root loads at a moving state, with their directional derivatives: column j
+// of d_residual is dR/dq dq_j + dR/dq_dot dqd_j + dR/dq_ddot dqdd_j (exact, forward AD).
+struct MotionEvaluation {
+  Eigen::VectorXd residual;  // free dofs
+  RootLoads root;
+  Eigen::MatrixXd d_residual;  // free dofs x directions
+  Eigen::MatrixXd d_root;      // 6 x directions: force, then moment
+};
+
 class BladeModel {
  public:
   explicit BladeModel(const StructuralCase& c);
@@ -50,6 +74,10 @@ class BladeModel {
   // The air the blade moves through (used only when the case has aerodynamics).
   void set_inflow(const aero::Inflow& in) { inflow_ = in; }
   const aero::Inflow& inflow() const { return inflow_; }
+  // The control pitch (replaces the case's collective in the blade geometry; the rates enter the
+  // inertia through the frame's angular velocity and acceleration, and the airloads).
+  void set_pitch(const PitchMotion& m);
+  const PitchMotion& pitch() const { return pitch_; }
   bool has_airloads() const { return case_.aero.enabled; }
 
   // R(q, q_dot, q_ddot): generalized forces of inertia + elasticity - applied loads, global dofs.
@@ -59,6 +87,13 @@ class BladeModel {
   // About q, at rest in the rotating frame; with_airloads false: the structure alone.
   Tangents tangents(const Eigen::VectorXd& q, bool with_airloads = true) const;
   Eigen::MatrixXd stiffness(const Eigen::VectorXd& q) const; // dR/dq only (Newton)
+  // At a moving state (forward flight): the residual, the root loads and, for the directions
+  // given (matrices of free-dof columns, equal column counts; an empty matrix means zero), their
+  // directional derivatives.
+  MotionEvaluation evaluate_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                   const Eigen::MatrixXd& dq = {}, const Eigen::MatrixXd& dqd = {},
+                                   const Eigen::MatrixXd& dqdd = {}) const;
+  RootLoads root_loads(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const;
   // The airloads at rest at q summed to the hub (with their force gradient when asked).
   AirloadResultant airload_resultant(const Eigen::VectorXd& q, bool gradient = false) const;
 
@@ -79,12 +114,16 @@ class BladeModel {
  private:
   void build_mesh();
   Tangents assemble(const Eigen::VectorXd& q, bool all, bool with_airloads) const;
+  template <typename T>
+  void evaluate_full(const std::vector<T>& Q, const std::vector<T>& Qd, const std::vector<T>& Qdd,
+                     std::vector<T>& R, std::array<T, 6>& root) const;
   AirContext air_context(bool with_airloads) const;
   Vec3<double> scaled_omega(const Vec3<double>& om) const;
   StructuralCase case_;
   double omega_ = 0.0;
   double load_factor_ = 1.0;
   aero::Inflow inflow_;
+  PitchMotion pitch_;
   int n_free_ = 0;
   std::vector<Element> elements_;
   std::vector<Field> dof_field_;

@@ -298,7 +298,8 @@ PointTangents point_terms(const Locals<double>& k, const PointData& p, bool all)
         s.mass * s.mass_offset[1], s.I_etazeta, s.I_etaeta, 0.0,              //
         0.0, 0.0, 0.0, s.warping_mass;
     const Eigen::Matrix3d W = skew(p.omega);
-    const Eigen::Matrix3d A = W * W;  // Omega x (Omega x .)
+    // Omega x (Omega x .) + Omega_dot x . (the angular acceleration of a pitching blade)
+    const Eigen::Matrix3d A = W * W + skew(p.omega_dot);
     // all four basis vectors stacked (12) and their Jacobian over the basis variables
     Eigen::Matrix<double, 12, 1> b;
     Eigen::Matrix<double, 12, kBasisVars> B = Eigen::Matrix<double, 12, kBasisVars>::Zero();
@@ -316,7 +317,11 @@ PointTangents point_terms(const Locals<double>& k, const PointData& p, bool all)
     Eigen::Matrix<double, 12, 12> G;
     for (int j = 0; j < 4; ++j)
       for (int l = 0; l < 4; ++l) G.block<3, 3>(3 * j, 3 * l) = Ms(j, l) * A;
-    const Eigen::Matrix<double, 12, 1> w = G.lazyProduct(b);  // w_l = sum_j M_lj A b_j
+    Eigen::Matrix<double, 12, 1> w = G.lazyProduct(b);  // w_l = sum_j M_lj A b_j
+    // the root's acceleration not given by A (pitching about the root): uniform over the section
+    for (int l = 0; l < 4; ++l)
+      if (Ms(l, 0) != 0.0)
+        for (int c = 0; c < 3; ++c) w(3 * l + c) += Ms(l, 0) * p.accel_offset[c];
     const Eigen::Matrix<double, kBasisVars, 1> fb = B.transpose().lazyProduct(w);
     for (int i = 0; i < kBasisVars; ++i) t.f(kBasisIdx[i]) += fb(i);
     if constexpr (kTangents) {

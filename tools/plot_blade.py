@@ -12,7 +12,11 @@ writes, for KIND
                                2/rev, ... rays (from fan.csv);
   hover   DIR/deflection.png   as `static`, and DIR/eigenvalues.png: the hover eigenvalues in the
                                complex plane (real against imaginary part, per rev), labelled,
-                               the unstable half-plane shaded (from eigenvalues.csv).
+                               the unstable half-plane shaded (from eigenvalues.csv);
+  flight  DIR/tip_response.png  tip lag, flap and twist against azimuth (tip_response.csv),
+          DIR/hub_loads.png     the N_b/rev (and 2 N_b/rev) hub shears and moments as bars,
+                                nondimensional (hub_loads.csv), and, after `rota floquet`,
+          DIR/floquet.png       the characteristic exponents in the complex plane (floquet.csv).
 The length unit is taken from DIR/result.json when it is there. Exits with status 2 and a
 one-line message on a missing or malformed file.
 """
@@ -235,12 +239,101 @@ def plot_hover(directory):
     return plot_static(directory) + plot_eigenvalues(directory)
 
 
-KINDS = {"static": plot_static, "modes": plot_modes, "fan": plot_fan, "hover": plot_hover}
+def plot_tip_response(directory):
+    path = os.path.join(directory, "tip_response.csv")
+    cols = ["psi_deg", "lag", "flap", "twist"]
+    rows = read_table(path, cols)
+    if not rows:
+        raise InputError(f"{path} has no azimuths")
+    data = {c: [number(r, c, path, line) for line, r in rows] for c in cols}
+    # close the revolution
+    for c in cols:
+        data[c].append(data[c][0] + (360.0 if c == "psi_deg" else 0.0))
+    unit = length_unit(directory)
+    fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.5), sharex=True)
+    panels = [("lag", "tip lag u2", unit, 1.0), ("flap", "tip flap u3", unit, 1.0),
+              ("twist", "tip elastic twist", "deg", 180.0 / math.pi)]
+    for ax, (key, title, u, scale) in zip(axes, panels):
+        ax.plot(data["psi_deg"], [scale * v for v in data[key]], "-", color="C0")
+        ax.set_ylabel(with_unit(title, u))
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("azimuth psi [deg]  (0: over the tail, 90: advancing side)")
+    axes[-1].set_xticks(range(0, 361, 45))
+    fig.suptitle("Tip response in forward flight")
+    out = os.path.join(directory, "tip_response.png")
+    save(fig, out)
+    return [out]
+
+
+def plot_hub_loads(directory):
+    path = os.path.join(directory, "hub_loads.csv")
+    rows = read_table(path, ["harmonic", "load", "amplitude_nondimensional"])
+    try:
+        with open(os.path.join(directory, "result.json")) as f:
+            blades = json.load(f)["rotor"]["blades"]
+    except (OSError, KeyError, ValueError):
+        blades = 4
+    names = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    width = 0.38
+    for k, p in enumerate((1, 2)):
+        vals = []
+        for n in names:
+            v = [number(r, "amplitude_nondimensional", path, line) for line, r in rows
+                 if r["harmonic"].strip() == str(p * blades) and r["load"].strip() == n]
+            vals.append(v[0] if v else 0.0)
+        ax.bar([i + (k - 0.5) * width for i in range(6)], vals, width, label=f"{p * blades}/rev")
+    ax.set_xticks(range(6))
+    ax.set_xticklabels(["Fx long.", "Fy lat.", "Fz vert.", "Mx roll", "My pitch", "Mz yaw"])
+    ax.set_ylabel("amplitude / (m0 Omega^2 R^2), moments / (m0 Omega^2 R^3)")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Vibratory hub loads (fixed frame)")
+    out = os.path.join(directory, "hub_loads.png")
+    save(fig, out)
+    return [out]
+
+
+def plot_floquet(directory):
+    path = os.path.join(directory, "floquet.csv")
+    rows = read_table(path, ["label", "real_per_rev", "imag_per_rev"])
+    if not rows:
+        raise InputError(f"{path} has no exponents")
+    rows = rows[:MAX_EIGENVALUES]
+    re = [number(r, "real_per_rev", path, line) for line, r in rows]
+    im = [number(r, "imag_per_rev", path, line) for line, r in rows]
+    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    left, right = min(min(re), 0.0), max(max(re), 0.0)
+    pad = 0.1 * max(right - left, 0.05)
+    ax.axvspan(0.0, right + pad, color="#f4cccc", alpha=0.5, label="unstable (real part > 0)")
+    ax.axvline(0.0, color="0.4", linewidth=0.8)
+    ax.plot(re, im, "o", color="C0")
+    for (line, r), x, y in zip(rows, re, im):
+        ax.annotate(r["label"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=8)
+    ax.set_xlim(left - pad, right + pad)
+    ax.set_xlabel("real part of the characteristic exponent [per rev]  (< 0 stable)")
+    ax.set_ylabel("imaginary part [per rev]  (frequency)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"Floquet characteristic exponents, least damped {len(rows)}")
+    out = os.path.join(directory, "floquet.png")
+    save(fig, out)
+    return [out]
+
+
+def plot_flight(directory):
+    out = plot_tip_response(directory) + plot_hub_loads(directory)
+    if os.path.exists(os.path.join(directory, "floquet.csv")):
+        out += plot_floquet(directory)
+    return out
+
+
+KINDS = {"static": plot_static, "modes": plot_modes, "fan": plot_fan, "hover": plot_hover, "flight": plot_flight}
 
 
 def main(argv):
     if len(argv) != 3 or argv[1] not in KINDS:
-        raise InputError("usage: plot_blade.py static|modes|fan|hover DIR")
+        raise InputError("usage: plot_blade.py static|modes|fan|hover|flight DIR")
     written = KINDS[argv[1]](argv[2])
     print("plot_blade.py: wrote " + ", ".join(written), file=sys.stderr)
 

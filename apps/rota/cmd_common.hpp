@@ -45,6 +45,15 @@ struct SweepOptions {
   int threads = 0;       // points solved at once; 0: the hardware concurrency
 };
 
+// Options of `rota trim` and `rota floquet`.
+struct FlightOptions {
+  std::string case_file;
+  bool json = false;
+  std::string out_dir;
+  bool plots = true;
+  std::string method = "harmonic-balance";  // or "time-marching" (the response at the trimmed controls)
+};
+
 // Each returns the process exit code; bad input throws rota::InputError.
 int run_schema();
 int run_check(const std::string& case_file);
@@ -53,6 +62,8 @@ int run_static(const BladeOptions& options);
 int run_modes(const BladeOptions& options);
 int run_fan(const BladeOptions& options);
 int run_hover(const BladeOptions& options);
+int run_trim(const FlightOptions& options);
+int run_floquet(const FlightOptions& options);
 int run_sweep(const SweepOptions& options);  // 3 when any point failed, after writing everything
 
 // A case file with its blade read and resolved into the structural model's input.

@@ -97,6 +97,22 @@ int run(int argc, char** argv) {
           ""))
       ->type_name("START:STOP:STEP");
 
+  rota::app::FlightOptions fl;
+  bool flight_no_plots = false;
+  auto flight_command = [&](const char* name, const char* what) {
+    CLI::App* cmd = app.add_subcommand(name, what);
+    cmd->add_option("CASE", fl.case_file, "case file (YAML) with a rotor, a blade, `aero` and `flight`")->required();
+    cmd->add_flag("--json", fl.json, "print the result as one JSON document on stdout");
+    cmd->add_option("-o,--output", fl.out_dir, "write result.json, CSV tables and plots into this directory");
+    cmd->add_flag("--no-plots", flight_no_plots, "with -o: do not draw the PNG plots");
+    cmd->add_option("--method", fl.method,
+                    "periodic response: harmonic-balance (with the trim), or time-marching (at the trimmed controls)")
+        ->check(CLI::IsMember({"harmonic-balance", "time-marching"}));
+    return cmd;
+  };
+  flight_command("trim", "forward flight: coupled trim, periodic response, vibratory hub loads");
+  flight_command("floquet", "forward flight: trim and response as `trim`, then Floquet stability");
+
   rota::app::SweepOptions sw;
   bool sweep_no_plots = false;
   CLI::App* sweep = app.add_subcommand("sweep", "one analysis over values of a case parameter, modes followed by MAC");
@@ -139,6 +155,9 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("modes")) return rota::app::run_modes(bo);
   if (app.got_subcommand("fan")) return rota::app::run_fan(bo);
   if (app.got_subcommand("hover")) return rota::app::run_hover(bo);
+  fl.plots = !flight_no_plots;
+  if (app.got_subcommand("trim")) return rota::app::run_trim(fl);
+  if (app.got_subcommand("floquet")) return rota::app::run_floquet(fl);
   if (app.got_subcommand("sweep")) {
     sw.plots = !sweep_no_plots;
     return rota::app::run_sweep(sw);

@@ -113,7 +113,7 @@ TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
       {"thrust_and_ct_over_sigma", replace(h, "collective_deg: 8", "thrust_coefficient: 0.005, ct_over_sigma: 0.07"), 8, "cannot be combined"},
       {"density_and_lock", replace(h, "air_density: 1.225", "air_density: 1.225, lock_number: 5"), 7, "cannot be combined"},
       {"negative_chord", replace(h, "chord: 0.3", "chord: -0.3"), 7, "must be a positive number"},
-      {"bad_reverse_flow", replace(h, "air_density: 1.225", "air_density: 1.225, reverse_flow: none"), 7, "pointwise or circle"},
+      {"bad_reverse_flow", replace(h, "air_density: 1.225", "air_density: 1.225, reverse_flow: nowhere"), 7, "pointwise, circle or none"},
       {"collective_and_thrust", replace(h, "collective_deg: 8", "collective_deg: 8, ct_over_sigma: 0.07"), 8, "cannot be combined"},
       {"collective_huge", replace(h, "collective_deg: 8", "collective_deg: 75"), 8, "less than 60"},
       {"prescribed_without_ratio", replace(h, "collective_deg: 8", "collective_deg: 8, inflow: prescribed"), 8, "inflow_ratio"},

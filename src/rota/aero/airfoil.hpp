@@ -18,6 +18,8 @@ struct Airfoil {
 enum class ReverseFlow {
   pointwise,  // at every Gauss point where the chordwise velocity U_eta' < 0 (implicit)
   circle,     // inside the classical circle r/R + mu sin(psi) < 0 (known a priori)
+  none,       // no special treatment: the attached-flow lift continued into the region as the
+              // classical closed-form (linear, rigid-blade) theory integrates it; comparisons only
 };
 
 struct AeroInput {

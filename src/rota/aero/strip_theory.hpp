@@ -35,7 +35,7 @@ SectionLoads<T> section_loads(const SectionFlow<T>& f, const Airfoil& af, double
   const double ah = (xa - 0.5 * b) / b;  // Theodorsen's elastic-axis position, semichords aft of mid-chord
   SectionLoads<T> L;
   const T UR2 = f.U_eta * f.U_eta + f.U_zeta * f.U_zeta;
-  L.reversed = rule == ReverseFlow::pointwise ? f.U_eta < T(0.0) : f.reversed;
+  L.reversed = rule == ReverseFlow::pointwise ? f.U_eta < T(0.0) : rule == ReverseFlow::circle ? f.reversed : false;
   L.drag = rho * b * af.drag_coefficient * UR2;
   if (!(UR2 > T(0.0))) {  // no relative wind: no load
     L.lift_circulatory = L.lift = L.moment = L.p_eta = L.p_zeta = T(0.0);
@@ -60,8 +60,12 @@ SectionLoads<T> section_loads(const SectionFlow<T>& f, const Airfoil& af, double
   // sin(alpha_A) = -U_zeta / U_R, cos(alpha_A) = U_eta / U_R (MODEL 5.33-5.35): the lift is normal
   // to the relative wind and the drag along it, also in reverse flow
   const T s = -f.U_zeta / UR, c = f.U_eta / UR;
+  // ReverseFlow::none continues the attached-flow lift into the reverse-flow region the way the
+  // classical closed forms do (thrust ~ U_T^2 theta - U_T U_P with U_T < 0): its direction taken as
+  // in normal flow (|cos alpha_A|), where the turned relative wind would point it down
+  const T cl = (rule == ReverseFlow::none && f.U_eta < T(0.0)) ? T(-1.0) * c : c;
   L.p_eta = L.lift * s - L.drag * c;
-  L.p_zeta = L.lift * c + L.drag * s;
+  L.p_zeta = L.lift * cl + L.drag * s;
   return L;
 }
 

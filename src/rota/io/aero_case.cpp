@@ -33,7 +33,8 @@ AeroSpec read_aero(const Fields& f) {
   a.airfoil.drag_coefficient = f.number("drag_coefficient");
   a.airfoil.moment_coefficient = f.number("moment_coefficient");
   a.airfoil.ac_offset = f.number("ac_offset");
-  a.reverse_flow = f.string("reverse_flow") == "circle" ? aero::ReverseFlow::circle : aero::ReverseFlow::pointwise;
+  const std::string rf = f.string("reverse_flow");
+  a.reverse_flow = rf == "circle" ? aero::ReverseFlow::circle : rf == "none" ? aero::ReverseFlow::none : aero::ReverseFlow::pointwise;
   a.apparent_mass = f.boolean("apparent_mass");
   return s;
 }

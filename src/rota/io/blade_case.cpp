@@ -342,7 +342,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   if (!c.root.IsMap()) return std::nullopt;
   const Fields root(c.root, "case", "", c.file);
   if (!root.has("blade")) {
-    for (const char* k : {"rotor", "loads", "modes", "aero", "hover", "stability"}) {
+    for (const char* k : {"rotor", "loads", "modes", "aero", "hover", "stability", "flight", "solution"}) {
       if (root.has(k)) root.fail(k, "is given without a `blade`; it only applies to a blade");
     }
     return std::nullopt;
@@ -381,6 +381,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   if (s.modes.count > kMaxModes) modes.fail("count", fmt::format("is {}; at most {} allowed", s.modes.count, kMaxModes));
   s.modes.gyroscopic = modes.boolean("gyroscopic");
   s.aero = read_aero_specs(root, c.file, s.rotor.collective_deg);
+  s.flight = read_flight_specs(root, c.file, s.aero.aero.has_value());
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "rota/analysis/uniform_blade.hpp"
 #include "rota/beam/blade_input.hpp"
 #include "rota/io/aero_case.hpp"
+#include "rota/io/flight_case.hpp"
 #include "rota/io/case_file.hpp"
 
 namespace rota::io {
@@ -36,6 +37,7 @@ struct BladeSpec {
   beam::LoadInput loads;
   analysis::ModesOptions modes;      // `modes:` of the case
   AeroSpecs aero;                    // `aero`, `hover`, `stability` of the case
+  FlightSpecs flight;                // `flight`, `solution` of the case
 };
 
 // Default polar mass radius of gyration of a `uniform` blade, as a fraction of the radius

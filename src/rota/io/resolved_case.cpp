@@ -117,7 +117,7 @@ void add_aero(Json& doc, const AeroSpecs& s) {
   j["drag_coefficient"] = a.airfoil.drag_coefficient;
   j["moment_coefficient"] = a.airfoil.moment_coefficient;
   j["ac_offset"] = a.airfoil.ac_offset;
-  j["reverse_flow"] = a.reverse_flow == aero::ReverseFlow::circle ? "circle" : "pointwise";
+  j["reverse_flow"] = a.reverse_flow == aero::ReverseFlow::circle ? "circle" : a.reverse_flow == aero::ReverseFlow::none ? "none" : "pointwise";
   j["apparent_mass"] = a.apparent_mass;
   doc["aero"] = j;
   const analysis::HoverOptions& h = s.hover;

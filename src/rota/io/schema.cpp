@@ -106,10 +106,16 @@ std::vector<ObjectSchema> build() {
                       T::map, "hover"),
                 items(opt("stability", T::map, Json::object(), C::none,
                           "settings of the aeroelastic stability analysis; every key has a default"),
-                      T::map, "stability")},
+                      T::map, "stability"),
+                items(derived("flight", T::map, "none", C::none,
+                              "the forward-flight condition of `rota trim` and `rota floquet`"),
+                      T::map, "flight"),
+                items(opt("solution", T::map, Json::object(), C::none,
+                          "settings of the forward-flight solution; every key has a default"),
+                      T::map, "solution")},
                "A case needs `sections`, a `blade`, or both; `materials` is needed by the sections. "
                "`rotor` is required with `blade`; `rotor`, `loads`, `modes`, `aero`, `hover` and "
-               "`stability` need a `blade`; `hover` and `stability` need `aero`."});
+               "`stability` need a `blade`; `hover`, `stability` and `flight` need `aero`."});
   s.push_back({"isotropic material", "A material with key `E` is isotropic.",
                {req("E", T::number, C::positive, "Young's modulus [F/L^2]"),
                 derived("nu", T::number, "from E and G: E/(2G) - 1", C::poisson,
@@ -452,8 +458,9 @@ std::vector<ObjectSchema> build() {
                     "aerodynamic centre ahead of the elastic axis x_A [L]"),
                 one_of(opt("reverse_flow", T::string, "pointwise", C::one_of,
                            "reverse-flow region: where U_eta < 0 (`pointwise`) or the circle "
-                           "r/R + mu sin(psi) < 0 (`circle`)"),
-                       {"pointwise", "circle"}),
+                           "r/R + mu sin(psi) < 0 (`circle`); `none`: the attached-flow formulas "
+                           "everywhere, as closed-form rigid-blade theory does (comparisons only)"),
+                       {"pointwise", "circle", "none"}),
                 opt("apparent_mass", T::boolean, true, C::none, "include the non-circulatory lift and moment")},
                "Give exactly one of `chord`, `solidity` and `chord_over_radius`, and exactly one of "
                "`air_density` and `lock_number`."});
@@ -486,6 +493,59 @@ std::vector<ObjectSchema> build() {
                     "modal: axial modes added to the basis (\"axial mode used\")"),
                 opt("structural_damping", T::number, 0.0, C::non_negative,
                     "modal: viscous structural damping of every mode, fraction of critical")},
+               ""});
+  s.push_back({"flight", "Key `flight` of the case: steady level forward flight (MODEL.md 9.5).",
+               {opt("advance_ratio", T::number, 0.3, C::non_negative, "mu = V cos(alpha_R) / (Omega R)"),
+                opt("weight_coefficient", T::number, 0.005, C::positive,
+                    "C_W = W / (rho pi R^2 (Omega R)^2), propulsive trim"),
+                opt("flat_plate_area_ratio", T::number, 0.01, C::non_negative,
+                    "fuselage equivalent flat-plate area over the disk area, f / (pi R^2)"),
+                items(opt("cg", T::map, Json::object(), C::none,
+                          "centre of gravity from the hub centre, in R (x aft, z up along the shaft)"),
+                      T::map, "flight offset"),
+                items(opt("drag_centre", T::map, Json::object(), C::none,
+                          "fuselage centre of drag from the hub centre, in R"),
+                      T::map, "flight offset"),
+                words(opt("trim", T::map, "propulsive", C::none,
+                          "`propulsive` (free flight: forces, pitch and roll moments, inflow), "
+                          "`{wind_tunnel: {...}}` (wind tunnel trim) or `{controls: {...}}` (given controls)"),
+                      {"propulsive"})},
+               "Sign conventions: docs/theory-forward-flight.md."});
+  s.push_back({"flight offset", "A point of the helicopter from the hub centre, in rotor radii.",
+               {opt("x", T::number, 0.0, C::none, "aft along the shaft-normal direction [R]"),
+                opt("z", T::number, 0.0, C::none, "up along the shaft [R] (the c.g. below the hub: z < 0)")},
+               ""});
+  s.push_back({"wind tunnel trim", "`flight.trim: {wind_tunnel: ...}`: given shaft angle; the collective "
+               "and cyclics set a thrust and zero first-harmonic tip flapping.",
+               {req("shaft_deg", T::number, C::none, "shaft angle alpha_R, positive tilted forward [deg]"),
+                req("ct_over_sigma", T::number, C::none, "thrust target C_T / sigma")},
+               ""});
+  s.push_back({"given controls", "`flight.trim: {controls: ...}`: the controls are given; the inflow "
+               "comes from momentum theory.",
+               {req("collective_deg", T::number, C::none, "theta_0 at the blade root [deg]"),
+                opt("cyclic_cos_deg", T::number, 0.0, C::none, "theta_1c [deg]"),
+                opt("cyclic_sin_deg", T::number, 0.0, C::none, "theta_1s [deg]"),
+                opt("shaft_deg", T::number, 0.0, C::none, "shaft angle alpha_R, positive forward [deg]")},
+               ""});
+  s.push_back({"solution", "Key `solution` of the case: the forward-flight solution (harmonic balance, Floquet).",
+               {opt("modes", T::integer, 8, C::at_least_one, "rotating modes in vacuo in the basis"),
+                opt("harmonics", T::integer, 6, C::at_least_one, "harmonics N_h of the periodic response"),
+                opt("azimuths", T::integer, 0, C::non_negative,
+                    "sampling azimuths of the balance; 0: a multiple of the blade count >= max(24, 4 N_h + 4)"),
+                one_of(opt("axial", T::string, "dofs", C::one_of,
+                           "axial dofs as coordinates of their own (`dofs`) or only through the `modes`"),
+                       {"dofs", "modes"}),
+                opt("axial_modes", T::integer, 0, C::non_negative, "axial modes added to the basis"),
+                opt("structural_damping", T::number, 0.0, C::non_negative,
+                    "viscous structural damping of every mode, fraction of critical"),
+                opt("max_iterations", T::integer, 30, C::at_least_one, "Newton iterations of the coupled trim"),
+                opt("continuation", T::boolean, true, C::none,
+                    "when the direct solution fails, step the advance ratio up from hover"),
+                opt("floquet_steps", T::integer, 0, C::non_negative,
+                    "RK4 steps per rev of the Floquet monodromy; 0: automatic"),
+                opt("floquet_samples", T::integer, 24, C::non_negative,
+                    "azimuths where the blade is linearized for Floquet, A(psi) interpolated between "
+                    "them (trigonometric); 0: at every RK4 node (slow, the reference)")},
                ""});
   s.push_back({"modes", "Key `modes` of the case: the free-vibration analysis.",
                {opt("count", T::integer, 10, C::at_least_one,

@@ -34,6 +34,22 @@ ModalBasis build_modal_basis(const beam::BladeModel& model, const Eigen::VectorX
     b.frequency_per_rev(j) = chosen[j]->frequency_per_rev;
     b.labels.push_back(chosen[j]->label);
   }
+  b.mode_count = n;
+  if (o.axial_dofs) {
+    std::vector<int> axial;
+    for (int i = 0; i < model.dofs(); ++i)
+      if (model.dof_fields()[i] == beam::DofField::axial) axial.push_back(i);
+    b.shapes.conservativeResize(Eigen::NoChange, n + int(axial.size()));
+    b.frequency_per_rev.conservativeResize(n + int(axial.size()));
+    b.damping.conservativeResize(n + int(axial.size()));
+    for (std::size_t k = 0; k < axial.size(); ++k) {
+      b.shapes.col(n + k).setZero();
+      b.shapes(axial[k], n + k) = 1.0;
+      b.frequency_per_rev(n + k) = 0.0;
+      b.damping(n + k) = 0.0;
+      b.labels.push_back("u" + std::to_string(axial[k]));
+    }
+  }
   return b;
 }
 

@@ -17,11 +17,17 @@ struct ModalBasisOptions {
   int modes = 8;                    // lowest rotating modes in vacuo
   int axial_modes = 0;              // further axial modes (foreshortening, centrifugal stiffening)
   double structural_damping = 0.0;  // viscous, fraction of critical, every mode
+  // The axial dofs as coordinates of their own besides the modes. A modal basis alone is linear
+  // in the modal coordinates: a flap rotation of the blade then stretches it (the foreshortening
+  // u = -1/2 int w'^2 is quadratic), and EA turns that into a spurious tension. With the axial
+  // dofs free the axial equations are satisfied exactly (MODEL 9.1, the axial dof kept).
+  bool axial_dofs = true;
 };
 
 struct ModalBasis {
   Eigen::VectorXd q_ref;              // the reference state (free dofs)
-  Eigen::MatrixXd shapes;             // free dofs x modes, Phi^T M Phi = I
+  Eigen::MatrixXd shapes;             // free dofs x coordinates: the modes (Phi^T M Phi = I), then unit axial dofs
+  int mode_count = 0;                 // the first columns are modes; the rest axial dofs
   Eigen::VectorXd frequency_per_rev;  // in vacuo at q_ref
   std::vector<std::string> labels;    // "1L", "1F", ...
   Eigen::VectorXd damping;            // structural, fraction of critical

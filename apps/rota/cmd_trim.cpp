@@ -1,0 +1,128 @@
+// `rota trim` and `rota floquet`: forward flight. The coupled trim and periodic response by
+// harmonic balance, the hub loads and the tip response; `floquet` adds the stability about it;
+// `--method time-marching` re-solves the response at the trimmed controls by marching in azimuth.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "cmd_common.hpp"
+#include "progress.hpp"
+#include "rota/analysis/floquet.hpp"
+#include "rota/analysis/forward_flight.hpp"
+#include "rota/analysis/time_marching.hpp"
+#include "rota/io/flight_output.hpp"
+#include "rota/io/plots.hpp"
+#include "rota/io/section_output.hpp"
+
+namespace rota::app {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr std::size_t kPrintedExponents = 12;
+const char* const kLoadNames[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+
+void print_flight(const BladeRun& run, const analysis::ForwardFlightResult& r, const analysis::FloquetResult* fl,
+                  const std::string& method) {
+  print_blade_header(fl ? "Forward flight and Floquet stability" : "Forward flight", run);
+  const rotor::Controls& u = r.controls;
+  std::cout << fmt::format("Condition: mu = {:.4f}; rotor: solidity {:.4f}, Lock number {:.3f}\n",
+                           r.condition.advance_ratio, r.rotor.solidity, r.rotor.lock_number);
+  std::cout << fmt::format("Solution: {}, {} modes + {} axial dofs, {} harmonics, {} azimuths, {} Newton iterations\n",
+                           method, r.blade->basis().mode_count, r.blade->basis().size() - r.blade->basis().mode_count,
+                           r.harmonics, r.azimuths, r.iterations);
+  std::cout << fmt::format("Trim: collective {:.4f} deg, cyclic cos {:.4f} deg, cyclic sin {:.4f} deg, shaft "
+                           "{:.4f} deg, inflow {:.5f}\n",
+                           u.collective / kDeg, u.cyclic_cos / kDeg, u.cyclic_sin / kDeg, u.shaft_angle / kDeg, u.inflow);
+  std::cout << fmt::format("      C_T {:.5e}, C_T/sigma {:.5f}; tip flapping 1c {:.5f}, 1s {:.5f} rad\n",
+                           r.thrust_coefficient, r.ct_over_sigma, r.flap_1c, r.flap_1s);
+  const int nb = r.hub.blades;
+  const rotor::HubLoadHarmonic& h = r.hub.harmonic(nb);
+  std::cout << fmt::format("\n{}/rev hub loads (fixed frame; nondimensional by m0 Omega^2 R^2 and m0 Omega^2 R^3, "
+                           "m0 = {:.4g}):\n", nb, r.reference_mass_per_length);
+  std::cout << fmt::format("{:>4} {:>14} {:>14} {:>14} {:>14}\n", "", "cos", "sin", "amplitude", "nondim");
+  for (int k = 0; k < 6; ++k) {
+    const double s = k < 3 ? r.force_scale : r.moment_scale;
+    std::cout << fmt::format("{:>4} {:>14.6g} {:>14.6g} {:>14.6g} {:>14.6e}\n", kLoadNames[k], h.cosine(k), h.sine(k),
+                             h.amplitude()(k), h.amplitude()(k) / s);
+  }
+  std::cout << fmt::format("vibration objective J = {:.6e}\n", io::vibration_objective(r));
+  if (!fl) return;
+  std::cout << fmt::format("\nFloquet stability ({} RK4 steps per rev): characteristic exponents per rev, least damped first\n",
+                           fl->steps_per_rev);
+  std::cout << fmt::format("{:>5} {:>6} {:>12} {:>12} {:>10}\n", "index", "label", "real", "imag", "zeta");
+  for (std::size_t i = 0; i < fl->exponents.size() && i < kPrintedExponents; ++i) {
+    const analysis::FloquetExponent& e = fl->exponents[i];
+    std::cout << fmt::format("{:>5} {:>6} {:>12.5f} {:>12.5f} {:>10.5f}{}\n", i + 1, e.label, e.s.real(), e.s.imag(),
+                             e.damping_ratio, e.unstable() ? "  UNSTABLE" : "");
+  }
+  std::cout << (fl->stable() ? "\nThe blade is stable.\n" : "\nThe blade is UNSTABLE (a real part > 0).\n");
+}
+
+int run_flight(const FlightOptions& o, bool floquet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BladeRun run = read_blade_run(o.case_file);
+  if (!run.spec.flight.flight)
+    throw InputError(SourceLocation{o.case_file, 0, 0},
+                     "the case has no `flight` block (advance ratio, helicopter, trim): `rota trim` needs one");
+  run.structure = io::aeroelastic_case(run.c, run.spec);
+  const std::filesystem::path dir = o.out_dir;
+  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+
+  analysis::ForwardFlightOptions fo = run.spec.flight.solution;
+  if (o.method == "time-marching" && fo.basis.axial_dofs)
+    throw InputError(SourceLocation{o.case_file, 0, 0},
+                     "--method time-marching integrates explicitly (RK4) and cannot resolve the axial dofs' "
+                     "frequencies (hundreds per rev): set `solution: {axial: modes}` for the comparison");
+  fo.progress = [](const std::string& line) { spdlog::info("{}", line); };
+  spdlog::info("forward flight: coupled trim and response by harmonic balance");
+  analysis::ForwardFlightResult r = analysis::solve_forward_flight(run.structure, *run.spec.flight.flight, fo);
+  std::string method = "harmonic balance";
+  if (o.method == "time-marching") {
+    // the response again, at the trimmed controls, by marching from the rest state
+    analysis::TimeMarchingOptions to;
+    to.harmonics = r.harmonics;
+    to.load_samples = r.azimuths;
+    to.progress = [](int rev, double err) { spdlog::info("  revolution {:3d}  periodicity {:.2e}", rev, err); };
+    spdlog::info("time marching at the trimmed controls");
+    const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
+        *r.blade, r.controls, r.condition.advance_ratio, Eigen::VectorXd::Zero(r.blade->modes()), to);
+    r.response = tm.response;
+    r.hub = rotor::hub_loads(tm.root, r.hub.blades, int(r.hub.harmonics.size()));
+    for (analysis::TipSample& t : r.tip) {
+      const beam::NodeDeflection d = r.blade->model().deflections(r.blade->physical(r.response.value(t.psi))).back();
+      t.lag = d.u2, t.flap = d.u3, t.twist = d.twist;
+    }
+    method = fmt::format("time marching ({} revolutions, {} steps per rev)", tm.revolutions, tm.steps_per_rev);
+  }
+  std::optional<analysis::FloquetResult> fl;
+  if (floquet) {
+    analysis::FloquetOptions fopt;
+    fopt.steps_per_rev = run.spec.flight.floquet_steps;
+    fopt.coefficient_samples = run.spec.flight.floquet_samples;
+    fopt.progress = progress_reporter("floquet");
+    spdlog::info("Floquet stability about the periodic response");
+    fl = analysis::floquet_stability(*r.blade, r.controls, r.condition.advance_ratio, r.response, fopt);
+  }
+  const analysis::FloquetResult* flp = fl ? &*fl : nullptr;
+  io::Json body = io::flight_result_json(r, flp);
+  body["method"] = method;
+  const io::Json doc = result_document(floquet ? "floquet" : "trim", run, seconds_since(t0), body);
+  if (!o.json) print_flight(run, r, flp, method);
+  if (!o.out_dir.empty()) {
+    io::write_flight_csvs(dir, r, flp);
+    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    if (o.plots) io::draw_blade_plots(dir, "flight");
+    spdlog::info("results written to {}", dir.string());
+  }
+  if (o.json) std::cout << doc.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_trim(const FlightOptions& o) { return run_flight(o, false); }
+int run_floquet(const FlightOptions& o) { return run_flight(o, true); }
+
+}  // namespace rota::app

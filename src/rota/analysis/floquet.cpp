@@ -1,0 +1,234 @@
+#include "rota/analysis/floquet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rota/analysis/aeroelastic_stability.hpp"
+#include "rota/core/dense_eigen.hpp"
+#include "rota/core/error.hpp"
+
+namespace rota::analysis {
+namespace {
+
+// Automatic step: theta = h |lambda|_max, the phase the fastest mode of A(0) advances per RK4 step
+// (the spectral radius: axial dofs in the basis count too). RK4's amplification P(z) = e^z
+// (1 - z^5 / 120 + ...): at theta = 0.2 the fastest exponent is off by theta^4 / 120 = 1.3e-5 of
+// itself (for a lightly damped mode mostly in frequency; |P(i theta)| = 1 - theta^6 / 144 puts
+// omega theta^5 / 144 = 2.2e-6 omega per rev on its real part); slower modes far less.
+constexpr double kStepPhase = 0.2;
+
+// A(psi) = [[0, I], [-M^-1 K, -M^-1 C]] of the modal equations linearized about the response.
+Eigen::MatrixXd system_matrix(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, double psi,
+                              const rotor::FourierSeries& y) {
+  rotor::ModalEvaluation ev = blade.evaluate(u, mu, psi, y.value(psi), y.rate(psi), y.acceleration(psi), true);
+  const int m = blade.basis().mode_count, na = blade.modes() - m;
+  if (na > 0) {
+    // The axial coordinates (their natural frequencies far above the modes', tens to hundreds per
+    // rev) follow the modes quasi-statically: x_a = -K_aa^-1 K_ab x_b (MODEL 9.1, substitution;
+    // the hover `axial: substitution`), and the modal system is projected on that: T^T (.) T.
+    const Eigen::MatrixXd Kaa = ev.K.bottomRightCorner(na, na), Kab = ev.K.bottomLeftCorner(na, m);
+    Eigen::MatrixXd T(m + na, m);
+    T.topRows(m).setIdentity();
+    T.bottomRows(na) = -Kaa.partialPivLu().solve(Kab);
+    ev.K = T.transpose() * ev.K * T;
+    ev.C = T.transpose() * ev.C * T;
+    ev.M = T.transpose() * ev.M * T;
+  }
+  // M = I + apparent mass + nonlinear inertia: well conditioned, partial pivoting suffices; a
+  // singular or non-finite one shows up as non-finite entries below
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(ev.M);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+  A.topRightCorner(m, m).setIdentity();
+  A.bottomLeftCorner(m, m) = -lu.solve(ev.K);
+  A.bottomRightCorner(m, m) = -lu.solve(ev.C);
+  if (!A.allFinite())
+    throw ConvergenceError("floquet: the linearized blade is not finite at psi = " + std::to_string(psi) +
+                           " rad (singular modal mass or a diverged response)");
+  return A;
+}
+
+NonsymmetricEigen eigen(const Eigen::MatrixXd& A, const char* what) {
+  try {
+    return nonsymmetric_eigen(A);  // takes the BLAS lock itself
+  } catch (const std::runtime_error& e) {
+    throw ConvergenceError(std::string("floquet: the eigenvalue solver did not converge on the ") + what + ": " +
+                           e.what());
+  }
+}
+
+// The averaged mode a Floquet eigenvector w belongs to: w in the averaged system's eigenvector
+// basis, c = V^-1 w (at mu = 0, c is a unit vector: the identification is exact), the largest
+// |c_k|. Where other modes come close (half the largest share or more: strongly periodic systems
+// mix them) the one whose frequency matches the principal Floquet frequency modulo 1 best wins.
+int matching_mode(const Eigen::PartialPivLU<Eigen::MatrixXcd>& V, const Eigen::VectorXcd& values,
+                  const Eigen::VectorXcd& w, double principal_frequency) {
+  const Eigen::VectorXd c = V.solve(w).cwiseAbs();
+  const double top = c.maxCoeff();
+  auto mod1 = [](double x) { return std::abs(x - std::round(x)); };
+  int best = -1;
+  for (int k = 0; k < int(c.size()); ++k) {
+    if (!(c(k) >= 0.5 * top)) continue;
+    if (best < 0 || mod1(values(k).imag() - principal_frequency) < mod1(values(best).imag() - principal_frequency))
+      best = k;
+  }
+  if (best < 0) throw ConvergenceError("floquet: a monodromy eigenvector is not finite");
+  return best;
+}
+
+}  // namespace
+
+bool FloquetExponent::unstable() const { return s.real() > Eigenvalue::kNeutralRelative * std::abs(s); }
+
+bool FloquetResult::stable() const {
+  return std::none_of(exponents.begin(), exponents.end(), [](const FloquetExponent& e) { return e.unstable(); });
+}
+
+int automatic_steps_per_rev(const Eigen::MatrixXd& A, const FloquetOptions& o) {
+  const double rho = eigen(A, "system at psi = 0").values.cwiseAbs().maxCoeff();
+  const int n = int(std::ceil(2.0 * M_PI * rho / kStepPhase));
+  return std::max(o.min_steps_per_rev, 4 * ((n + 3) / 4));
+}
+
+namespace {
+
+// One revolution of RK4 on Phi' = A(psi) Phi from Phi(0) = I, A(psi) from `system`, which is
+// asked once for each node: psi_k, psi_k + h/2 (both middle stages), psi_k+1 (the next start;
+// A(2 pi) = A(0) is `start`). Returns Phi(2 pi); `sum` gets the sum of A over the 2N uniform nodes.
+template <typename System>
+Eigen::MatrixXd rk4_monodromy(int N, const Eigen::MatrixXd& start, System&& system, Eigen::MatrixXd& sum) {
+  const int n = int(start.rows());
+  const double h = 2.0 * M_PI / N;
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(n, n), A0 = start;
+  sum = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < N; ++k) {
+    const double psi = k * h;
+    const Eigen::MatrixXd Am = system(psi + 0.5 * h);
+    Eigen::MatrixXd A1 = k + 1 < N ? system(psi + h) : start;
+    const Eigen::MatrixXd k1 = A0 * Phi;
+    const Eigen::MatrixXd k2 = Am * (Phi + 0.5 * h * k1);
+    const Eigen::MatrixXd k3 = Am * (Phi + 0.5 * h * k2);
+    const Eigen::MatrixXd k4 = A1 * (Phi + h * k3);
+    Phi += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    sum += A0 + Am;
+    A0 = std::move(A1);
+  }
+  return Phi;
+}
+
+// The trigonometric interpolant of S uniform samples A_s = A(2 pi s / S): the harmonics below S/2
+// by the discrete Fourier transform, for even S the Nyquist cosine with half weight (the unique
+// interpolant of lowest degree that is real and even in its samples' sense).
+class TrigonometricInterpolant {
+ public:
+  explicit TrigonometricInterpolant(const std::vector<Eigen::MatrixXd>& samples) : S_(int(samples.size())) {
+    const int K = S_ / 2;
+    cos_.assign(K + 1, Eigen::MatrixXd::Zero(samples[0].rows(), samples[0].cols()));
+    sin_ = cos_;
+    for (int s = 0; s < S_; ++s) {
+      const double psi = 2.0 * M_PI * s / S_;
+      for (int k = 0; k <= K; ++k) {
+        const double w = (k == 0 || 2 * k == S_) ? 1.0 / S_ : 2.0 / S_;
+        cos_[k] += (w * std::cos(k * psi)) * samples[s];
+        if (k > 0 && 2 * k != S_) sin_[k] += (w * std::sin(k * psi)) * samples[s];
+      }
+    }
+  }
+  Eigen::MatrixXd operator()(double psi) const {
+    Eigen::MatrixXd A = cos_[0];
+    for (std::size_t k = 1; k < cos_.size(); ++k) A += std::cos(k * psi) * cos_[k] + std::sin(k * psi) * sin_[k];
+    return A;
+  }
+  const Eigen::MatrixXd& mean() const { return cos_[0]; }
+
+ private:
+  int S_;
+  std::vector<Eigen::MatrixXd> cos_, sin_;
+};
+
+}  // namespace
+
+FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls& u, double mu,
+                                const rotor::FourierSeries& y, const FloquetOptions& o) {
+  if (y.components() != blade.modes())
+    throw std::invalid_argument("floquet: the response has " + std::to_string(y.components()) +
+                                " components, the basis " + std::to_string(blade.modes()) + " coordinates");
+  const int m = blade.basis().mode_count;  // the dynamic coordinates (the axial ones condensed)
+  if (o.coefficient_samples < 0 || (o.coefficient_samples > 0 && o.coefficient_samples < 3))
+    throw std::invalid_argument("floquet: coefficient_samples must be 0 or at least 3");
+  FloquetResult out;
+  const Eigen::MatrixXd A_start = system_matrix(blade, u, mu, 0.0, y);
+  out.evaluations = 1;
+  const int N = o.steps_per_rev > 0 ? o.steps_per_rev : automatic_steps_per_rev(A_start, o);
+  out.steps_per_rev = N;
+  out.coefficient_samples = o.coefficient_samples;
+  Eigen::MatrixXd Phi, sum;
+  if (o.coefficient_samples == 0) {
+    // the blade linearized at every node: 2N azimuths
+    Phi = rk4_monodromy(N, A_start, [&](double psi) {
+      Eigen::MatrixXd A = system_matrix(blade, u, mu, psi, y);
+      ++out.evaluations;
+      if (o.progress) o.progress(out.evaluations, 2 * N);
+      return A;
+    }, sum);
+    // the period average by the trapezoidal rule on the 2N uniform nodes: spectrally accurate for
+    // the smooth periodic A (exact for its harmonics below 2N)
+    out.averaged_system = sum / (2.0 * N);
+  } else {
+    const int S = o.coefficient_samples;
+    std::vector<Eigen::MatrixXd> samples{A_start};
+    for (int s = 1; s < S; ++s) {
+      samples.push_back(system_matrix(blade, u, mu, 2.0 * M_PI * s / S, y));
+      ++out.evaluations;
+      if (o.progress) o.progress(s + 1, S);
+    }
+    const TrigonometricInterpolant A(samples);
+    Phi = rk4_monodromy(N, A_start, A, sum);
+    out.averaged_system = A.mean();  // the interpolant's mean: the trace identity holds for it
+  }
+  if (!Phi.allFinite()) throw ConvergenceError("floquet: the monodromy matrix is not finite");
+  out.monodromy = Phi;
+  out.mean_trace = out.averaged_system.trace();
+  const int n = 2 * m;
+
+  const NonsymmetricEigen floq = eigen(Phi, "monodromy matrix");
+  const NonsymmetricEigen avg = eigen(out.averaged_system, "averaged system");
+  out.averaged_eigenvalues = avg.values;
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> V(avg.vectors);
+  const std::vector<std::string>& labels = blade.basis().labels;
+  const double Om = blade.omega();
+
+  out.exponent_sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const std::complex<double> L = floq.values(i);
+    if (!(std::abs(L) > 0.0) || !std::isfinite(std::abs(L)))
+      throw ConvergenceError("floquet: a characteristic multiplier is zero or not finite");
+    out.exponent_sum += std::log(std::abs(L)) / (2.0 * M_PI);
+    // one of each conjugate pair (LAPACK returns the pairs exactly conjugate), every real one
+    if (L.imag() < 0.0) continue;
+    FloquetExponent e;
+    e.multiplier = L;
+    const std::complex<double> s0 = std::log(L) / (2.0 * M_PI);  // principal: Im in (-1/2, 1/2]
+    e.vector = floq.vectors.col(i);
+    e.averaged_mode = matching_mode(V, avg.values, e.vector, s0.imag());
+    e.shift = int(std::lround(avg.values(e.averaged_mode).imag() - s0.imag()));
+    e.s = s0 + std::complex<double>(0.0, e.shift);
+    if (e.s.imag() < 0.0) {  // the conjugate multiplier's exponent is the one with Im >= 0
+      e.s = std::conj(e.s), e.multiplier = std::conj(L), e.vector = e.vector.conjugate();
+      // relative to the principal logarithm of the multiplier reported (a negative real one: +1/2)
+      e.shift = int(std::lround(e.s.imag() - std::arg(e.multiplier) / (2.0 * M_PI)));
+    }
+    e.frequency_hz = e.s.imag() * Om / (2.0 * M_PI);
+    e.damping_ratio = std::abs(e.s) > 0.0 ? -e.s.real() / std::abs(e.s) : 0.0;
+    Eigen::Index dominant;
+    e.vector.head(m).cwiseAbs().maxCoeff(&dominant);
+    e.label = dominant < Eigen::Index(labels.size()) ? labels[dominant] : std::to_string(dominant + 1);
+    out.exponents.push_back(std::move(e));
+  }
+  std::sort(out.exponents.begin(), out.exponents.end(), [](const FloquetExponent& a, const FloquetExponent& b) {
+    return a.s.real() != b.s.real() ? a.s.real() > b.s.real() : a.s.imag() < b.s.imag();
+  });
+  return out;
+}
+
+}  // namespace rota::analysis

@@ -1,0 +1,174 @@
+#include "rota/analysis/time_marching.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "rota/analysis/floquet.hpp"
+#include "rota/core/error.hpp"
+
+namespace rota::analysis {
+namespace {
+
+double inf_norm(const Eigen::VectorXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
+
+// y'' from f(y, y', y'') = 0 at one azimuth, by the fixed point y'' <- y'' - M_r^-1 f.
+class AccelerationSolver {
+ public:
+  AccelerationSolver(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, const TimeMarchingOptions& o)
+      : blade_(blade), u_(u), mu_(mu), o_(o) {}
+
+  // The modal mass at this state: the iteration matrix until the next refresh.
+  void refresh_mass(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& ypp) {
+    const rotor::ModalEvaluation ev = blade_.evaluate(u_, mu_, psi, y, yp, ypp, true);
+    ++evaluations, ++mass_updates;
+    mass_.compute(ev.M);
+  }
+
+  // ypp: the starting guess in, the acceleration out. Returns the evaluation at the last iterate
+  // before its (converged, below the tolerance) correction: its root loads are those of the
+  // state to that tolerance.
+  rotor::ModalEvaluation solve(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& ypp) {
+    bool refreshed = false;
+    double previous = INFINITY;
+    for (int it = 0; it < o_.max_acceleration_iterations; ++it) {
+      rotor::ModalEvaluation ev = blade_.evaluate(u_, mu_, psi, y, yp, ypp, false);
+      ++evaluations;
+      const Eigen::VectorXd d = mass_.solve(ev.f);
+      if (!d.allFinite())
+        throw ConvergenceError("time marching: the modal equations are not finite at psi = " + std::to_string(psi) +
+                               " rad (the response diverged)");
+      ypp -= d;
+      const double step = inf_norm(d), scale = inf_norm(ypp) + inf_norm(yp) + inf_norm(y);
+      if (step <= o_.acceleration_tolerance * scale) return ev;
+      // stalled: M_r is too far from this azimuth's mass (refresh it), or, once refreshed (the
+      // next correction exact but for round-off), the round-off floor of f is reached
+      if (it > 0 && step > 0.25 * previous) {
+        if (refreshed) return ev;
+        refresh_mass(psi, y, yp, ypp);
+        refreshed = true;
+      }
+      previous = step;
+    }
+    throw ConvergenceError("time marching: the acceleration iteration did not converge at psi = " +
+                           std::to_string(psi) + " rad");
+  }
+
+  int evaluations = 0, mass_updates = 0;
+
+ private:
+  rotor::ModalBlade& blade_;
+  const rotor::Controls& u_;
+  double mu_;
+  const TimeMarchingOptions& o_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> mass_;
+};
+
+// The first-order system matrix at psi = 0 (for the step rule: its fastest mode).
+Eigen::MatrixXd first_order(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, const Eigen::VectorXd& y,
+                            const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  const rotor::ModalEvaluation ev = blade.evaluate(u, mu, 0.0, y, v, a, true);
+  const int m = blade.modes();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(ev.M);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+  A.topRightCorner(m, m).setIdentity();
+  A.bottomLeftCorner(m, m) = -lu.solve(ev.K);
+  A.bottomRightCorner(m, m) = -lu.solve(ev.C);
+  if (!A.allFinite()) throw ConvergenceError("time marching: the modal equations are not finite at the start");
+  return A;
+}
+
+std::string history_text(const std::vector<double>& h) {
+  std::ostringstream s;
+  s.precision(3);
+  for (std::size_t i = 0; i < h.size(); ++i) s << (i ? " " : "") << h[i];
+  return s.str();
+}
+
+TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, Eigen::VectorXd y,
+                         Eigen::VectorXd v, Eigen::VectorXd a, const TimeMarchingOptions& o) {
+  const int m = blade.modes();
+  if (y.size() != m || v.size() != m || a.size() != m)
+    throw std::invalid_argument("time marching: the start has " + std::to_string(y.size()) +
+                                " components, the basis " + std::to_string(m) + " modes");
+  const int blades = blade.model().input().rotor.blades;
+  const int n = o.load_samples;
+  if (n <= 0 || blades <= 0 || n % blades != 0)
+    throw std::invalid_argument("time marching: load_samples (" + std::to_string(n) + ") must be a multiple of the " +
+                                std::to_string(blades) + " blades");
+  int N = o.steps_per_rev > 0 ? o.steps_per_rev : automatic_steps_per_rev(first_order(blade, u, mu, y, v, a));
+  N = n * ((N + n - 1) / n);  // the load samples on steps
+  if (N < 2 * o.harmonics + 2)
+    throw std::invalid_argument("time marching: too few steps per revolution for the harmonics asked");
+  const double h = 2.0 * M_PI / N;
+
+  TimeMarchingResult out;
+  out.steps_per_rev = N;
+  AccelerationSolver acc(blade, u, mu, o);
+  auto state = [&] {
+    Eigen::VectorXd x(2 * m);
+    x << y, v;
+    return x;
+  };
+  out.starts.push_back(state());
+  std::vector<Eigen::VectorXd> samples(N);
+  std::vector<rotor::Load6> root(n);
+  for (int rev = 1; rev <= o.max_revolutions; ++rev) {
+    acc.refresh_mass(0.0, y, v, a);
+    for (int k = 0; k < N; ++k) {
+      const double psi = k * h;
+      samples[k] = y;
+      Eigen::VectorXd a1 = a;
+      const rotor::ModalEvaluation ev = acc.solve(psi, y, v, a1);
+      if (k % (N / n) == 0) root[k / (N / n)] = ev.root;
+      const Eigen::VectorXd y2 = y + 0.5 * h * v, v2 = v + 0.5 * h * a1;
+      Eigen::VectorXd a2 = a1;
+      acc.solve(psi + 0.5 * h, y2, v2, a2);
+      const Eigen::VectorXd y3 = y + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
+      Eigen::VectorXd a3 = a2;
+      acc.solve(psi + 0.5 * h, y3, v3, a3);
+      const Eigen::VectorXd y4 = y + h * v3, v4 = v + h * a3;
+      Eigen::VectorXd a4 = a3;
+      acc.solve(psi + h, y4, v4, a4);
+      y += (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4);
+      v += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+      a = a4;  // the guess for the next step's first stage (a at psi + h of a nearby state)
+      if (!y.allFinite() || !v.allFinite())
+        throw ConvergenceError("time marching: the response diverged in revolution " + std::to_string(rev) +
+                               "; periodicity error by revolution: " + history_text(out.history));
+    }
+    const Eigen::VectorXd x = state();
+    const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
+    out.history.push_back(e);
+    out.starts.push_back(x);
+    if (o.progress) o.progress(rev, e);
+    if (e <= o.tolerance) {
+      out.revolutions = rev;
+      out.periodicity_error = e;
+      out.response = rotor::FourierSeries::fit(samples, o.harmonics);
+      out.samples = std::move(samples);
+      out.root = std::move(root);
+      out.evaluations = acc.evaluations;
+      out.mass_updates = acc.mass_updates;
+      return out;
+    }
+  }
+  throw ConvergenceError("time marching: no periodic response in " + std::to_string(o.max_revolutions) +
+                         " revolutions (tolerance " + history_text({o.tolerance}) +
+                         "); periodicity error by revolution: " + history_text(out.history));
+}
+
+}  // namespace
+
+TimeMarchingResult march_to_periodic(rotor::ModalBlade& blade, const rotor::Controls& u, double mu,
+                                     const Eigen::VectorXd& y0, const TimeMarchingOptions& o) {
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(y0.size());
+  return march(blade, u, mu, y0, z, z, o);
+}
+
+TimeMarchingResult march_to_periodic(rotor::ModalBlade& blade, const rotor::Controls& u, double mu,
+                                     const rotor::FourierSeries& start, const TimeMarchingOptions& o) {
+  return march(blade, u, mu, start.value(0.0), start.rate(0.0), start.acceleration(0.0), o);
+}
+
+}  // namespace rota::analysis

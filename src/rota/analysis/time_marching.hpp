@@ -1,0 +1,58 @@
+#pragma once
+// The periodic forced response in forward flight by marching the nonlinear modal equations in
+// azimuth (trim held fixed) until a revolution repeats the previous one: an independent check of
+// the harmonic balance (MODEL.md 9.6), which finds the same periodic solution without marching.
+// RK4 on the first-order form x = (y, y'), x' = (y', y''), with y'' solved from f(y, y', y'') = 0
+// at every stage: f is affine in y'', so y'' <- y'' - M_r^-1 f converges to it with the modal mass
+// M_r of the revolution's start (M changes little along a revolution: apparent mass, nonlinear
+// inertia), at a rate |I - M_r^-1 M(psi)| per iteration.
+#include <Eigen/Dense>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "rota/rotor/fourier_series.hpp"
+#include "rota/rotor/hub_loads.hpp"
+#include "rota/rotor/modal_blade.hpp"
+
+namespace rota::analysis {
+
+struct TimeMarchingOptions {
+  // RK4 steps per revolution; 0: the Floquet rule (analysis::automatic_steps_per_rev: the fastest
+  // mode of the system at the start, axial dofs included; an explicit method must resolve it),
+  // rounded up to a multiple of load_samples (so that the load samples fall on steps).
+  int steps_per_rev = 0;
+  int max_revolutions = 200;
+  // periodicity: |x(2 pi (r + 1)) - x(2 pi r)|_inf <= tolerance |x|_inf + absolute_tolerance, x = (y, y')
+  double tolerance = 1e-8;
+  double absolute_tolerance = 1e-12;
+  int harmonics = 8;        // of the FourierSeries fitted to the last revolution
+  int load_samples = 24;    // root loads at psi_i = 2 pi i / n; a multiple of the blade count
+  // the y'' solve: |M_r^-1 f|_inf <= acceleration_tolerance (|y''|_inf + |y|_inf) ends the iteration
+  double acceleration_tolerance = 1e-11;
+  int max_acceleration_iterations = 30;
+  std::function<void(int revolution, double periodicity_error)> progress;
+};
+
+struct TimeMarchingResult {
+  rotor::FourierSeries response;          // y(psi) of the last revolution
+  std::vector<Eigen::VectorXd> samples;   // y at psi_k = 2 pi k / steps_per_rev, last revolution (refits)
+  std::vector<rotor::Load6> root;         // one blade's root loads at psi_i = 2 pi i / load_samples (for hub_loads)
+  int revolutions = 0;                    // marched
+  double periodicity_error = 0.0;         // |x(2 pi R) - x(2 pi (R - 1))|_inf / (|x|_inf + atol / tol), last revolution
+  std::vector<double> history;            // the same after every revolution
+  std::vector<Eigen::VectorXd> starts;    // x = (y, y') at psi = 0 of every revolution, the first = the initial state
+  int steps_per_rev = 0;
+  int evaluations = 0;                    // ModalBlade::evaluate calls (plain and with derivatives)
+  int mass_updates = 0;                   // of them with derivatives (M_r)
+};
+
+// From y(0) = y0, y'(0) = 0, or from a periodic series' state at psi = 0. Throws
+// rota::ConvergenceError (with the periodicity history) when max_revolutions do not reach the
+// tolerance or the response diverges, std::invalid_argument on inconsistent sizes or samples.
+TimeMarchingResult march_to_periodic(rotor::ModalBlade& blade, const rotor::Controls& controls, double mu,
+                                     const Eigen::VectorXd& y0, const TimeMarchingOptions& options = {});
+TimeMarchingResult march_to_periodic(rotor::ModalBlade& blade, const rotor::Controls& controls, double mu,
+                                     const rotor::FourierSeries& start, const TimeMarchingOptions& options = {});
+
+}  // namespace rota::analysis

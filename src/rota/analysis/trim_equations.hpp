@@ -1,0 +1,39 @@
+#pragma once
+// The trim equations of forward flight (MODEL.md 9.5) in coefficient form: the mean hub loads
+// of the rotor divided by rho pi R^2 (Omega R)^2 (and R for moments), against the helicopter's
+// weight and fuselage drag, and the momentum inflow. Which equations and which unknowns depend
+// on the kind of trim.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "rota/rotor/flight.hpp"
+#include "rota/rotor/hub_loads.hpp"
+
+namespace rota::analysis {
+
+// The five trim variables in a fixed order, and the unknowns of each kind of trim.
+enum TrimVariable { kCollective = 0, kCyclicCos, kCyclicSin, kShaftAngle, kInflow, kTrimVariables };
+using TrimVector = Eigen::Matrix<double, kTrimVariables, 1>;
+TrimVector to_vector(const rotor::Controls& u);
+rotor::Controls from_vector(const TrimVector& v);
+std::vector<int> trim_unknowns(rotor::TrimKind kind);
+std::string trim_variable_name(int v);
+
+struct TrimInputs {
+  rotor::Load6 hub_coefficients;  // mean hub loads / (rho pi R^2 (Omega R)^2 [R])
+  double flap_1c = 0.0, flap_1s = 0.0;  // first harmonics of the tip flap deflection / (R - e)
+  double solidity = 0.0;
+};
+
+// The residuals of the kind's equations (as many as its unknowns), all in coefficient units.
+Eigen::VectorXd trim_residual(const rotor::FlightCondition& fc, const rotor::Controls& u, const TrimInputs& in);
+// Their derivatives with respect to the hub coefficients (columns Fx..Mz) and the two flapping
+// harmonics: linear in them, so exact.
+Eigen::MatrixXd trim_residual_load_gradient(const rotor::FlightCondition& fc, const rotor::Controls& u,
+                                            const TrimInputs& in);
+
+// The fuselage drag coefficient D / (rho pi R^2 (Omega R)^2) = (mu / cos alpha)^2 f / (2 pi R^2).
+double drag_coefficient(const rotor::FlightCondition& fc, double shaft_angle);
+
+}  // namespace rota::analysis

@@ -1,0 +1,89 @@
+#include "rota/io/flight_case.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace rota::io {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+void read_offset(const Fields& f, double& x, double& z) {
+  x = f.number("x");
+  z = f.number("z");
+}
+
+rotor::FlightCondition read_flight(const Fields& f) {
+  rotor::FlightCondition fc;
+  fc.advance_ratio = f.number("advance_ratio");
+  if (fc.advance_ratio > 1.0)
+    f.fail("advance_ratio", fmt::format("is {:g}; the strip theory has no compressibility and the trim "
+                                        "no model of a slowed rotor: at most 1", fc.advance_ratio));
+  rotor::Helicopter& h = fc.helicopter;
+  h.weight_coefficient = f.number("weight_coefficient");
+  h.flat_plate_area_ratio = f.number("flat_plate_area_ratio");
+  read_offset(Fields(f.node("cg"), "flight offset", f.path("cg"), f.file()), h.x_cg, h.z_cg);
+  read_offset(Fields(f.node("drag_centre"), "flight offset", f.path("drag_centre"), f.file()), h.x_drag, h.z_drag);
+  if (f.word("trim")) {
+    fc.trim = rotor::TrimKind::propulsive;
+    return fc;
+  }
+  const YAML::Node t = f.node("trim");
+  if (!t.IsMap() || t.size() != 1)
+    f.fail("trim", "expected `propulsive`, `{wind_tunnel: {...}}` or `{controls: {...}}`");
+  const std::string kind = t.begin()->first.as<std::string>();
+  const std::string path = f.path("trim") + "." + kind;
+  if (kind == "wind_tunnel") {
+    const Fields w(t.begin()->second, "wind tunnel trim", path, f.file());
+    fc.trim = rotor::TrimKind::wind_tunnel;
+    fc.shaft_angle = w.number("shaft_deg") * kDeg;
+    fc.ct_over_sigma = w.number("ct_over_sigma");
+  } else if (kind == "controls") {
+    const Fields w(t.begin()->second, "given controls", path, f.file());
+    fc.trim = rotor::TrimKind::controls;
+    fc.shaft_angle = w.number("shaft_deg") * kDeg;
+    fc.given.collective = w.number("collective_deg") * kDeg;
+    fc.given.cyclic_cos = w.number("cyclic_cos_deg") * kDeg;
+    fc.given.cyclic_sin = w.number("cyclic_sin_deg") * kDeg;
+    if (!(std::abs(fc.given.collective) < 60 * kDeg))
+      w.fail("collective_deg", "expected less than 60 in size");
+  } else {
+    throw InputError(location(t.begin()->first, f.file()),
+                     fmt::format("{}: unknown trim `{}`; expected `wind_tunnel` or `controls` (or the word `propulsive`)",
+                                 f.path("trim"), kind));
+  }
+  return fc;
+}
+
+}  // namespace
+
+FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero) {
+  FlightSpecs s;
+  if (root.has("flight")) {
+    if (!has_aero) root.fail("flight", "needs the blade's `aero` (chord, air density, airfoil)");
+    s.flight = read_flight(Fields(root.node("flight"), "flight", "flight", file));
+  }
+  const Fields f(root.node("solution"), "solution", "solution", file);
+  analysis::ForwardFlightOptions& o = s.solution;
+  o.basis.modes = f.integer("modes");
+  if (o.basis.modes > 60) f.fail("modes", fmt::format("is {}; at most 60 allowed", o.basis.modes));
+  o.basis.axial_modes = f.integer("axial_modes");
+  if (o.basis.axial_modes > 20) f.fail("axial_modes", fmt::format("is {}; at most 20 allowed", o.basis.axial_modes));
+  o.basis.axial_dofs = f.string("axial") == "dofs";
+  o.basis.structural_damping = f.number("structural_damping");
+  o.harmonics = f.integer("harmonics");
+  if (o.harmonics > 24) f.fail("harmonics", fmt::format("is {}; at most 24 allowed", o.harmonics));
+  o.azimuths = f.integer("azimuths");
+  if (o.azimuths != 0 && o.azimuths <= 2 * o.harmonics + 1)
+    f.fail("azimuths", fmt::format("is {}; the balance of {} harmonics needs more than {} (or 0: automatic)",
+                                   o.azimuths, o.harmonics, 2 * o.harmonics + 1));
+  o.max_iterations = f.integer("max_iterations");
+  o.continuation = f.boolean("continuation");
+  s.floquet_steps = f.integer("floquet_steps");
+  s.floquet_samples = f.integer("floquet_samples");
+  if (s.floquet_samples > 0 && s.floquet_samples < 3) f.fail("floquet_samples", "must be 0 or at least 3");
+  return s;
+}
+
+}  // namespace rota::io

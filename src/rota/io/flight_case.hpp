@@ -1,0 +1,24 @@
+#pragma once
+// The forward-flight keys of a case file: `flight` (advance ratio, the helicopter, the kind of
+// trim) and `solution` (modal basis, harmonics, Floquet integration). Read and checked with the
+// blade; every problem an InputError at its node.
+#include <optional>
+#include <string>
+
+#include "rota/analysis/forward_flight.hpp"
+#include "rota/io/schema.hpp"
+#include "rota/rotor/flight.hpp"
+
+namespace rota::io {
+
+struct FlightSpecs {
+  std::optional<rotor::FlightCondition> flight;  // absent: no `flight` block
+  analysis::ForwardFlightOptions solution;
+  int floquet_steps = 0;                         // steps per rev of the monodromy (0: automatic)
+  int floquet_samples = 24;                      // linearization azimuths (0: every RK4 node)
+};
+
+// `root` is the case map; `has_aero` whether the case has `aero` (forward flight needs it).
+FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero);
+
+}  // namespace rota::io

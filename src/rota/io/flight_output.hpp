@@ -1,0 +1,29 @@
+#pragma once
+// Machine-readable outputs of `rota trim` and `rota floquet`: the JSON result and the CSV tables
+// (file formats: docs/user-guide.md).
+#include <filesystem>
+#include <optional>
+
+#include "rota/analysis/floquet.hpp"
+#include "rota/analysis/forward_flight.hpp"
+#include "rota/io/schema.hpp"
+
+namespace rota::io {
+
+// The vibration objective of MODEL.md 10.4 in its default form: the N_b/rev hub shears and
+// moments, nondimensional, J = sqrt(Fx^2 + Fy^2 + Fz^2) + sqrt(Mx^2 + My^2 + Mz^2).
+double vibration_objective(const analysis::ForwardFlightResult& r);
+
+// {advance_ratio, trim {kind, collective_deg, cyclic_cos_deg, cyclic_sin_deg, shaft_angle_deg,
+// inflow}, rigid_start {same}, thrust_coefficient, ct_over_sigma, flapping {cos, sin}, rotor {...},
+// basis {modes, labels, frequency_per_rev}, hub_loads {mean, harmonics: [{harmonic, Fx..Mz:
+// {cos, sin, amplitude, amplitude_nondimensional}}], force_scale, moment_scale, objective},
+// tip_response [{psi_deg, lag, flap, twist}], convergence {...}, floquet [...] when given}.
+Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::FloquetResult* floquet);
+
+// DIR/tip_response.csv, DIR/hub_loads.csv (harmonics), DIR/hub_history.csv (against azimuth),
+// DIR/modal_response.csv (Fourier coefficients), and DIR/floquet.csv when given.
+void write_flight_csvs(const std::filesystem::path& dir, const analysis::ForwardFlightResult& r,
+                       const analysis::FloquetResult* floquet);
+
+}  // namespace rota::io

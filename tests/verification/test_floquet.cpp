@@ -1,0 +1,281 @@
+// Floquet stability in forward flight (MODEL.md 9.9) against what is known exactly: at mu = 0 the
+// system has constant coefficients and the exponents are the modal eigenvalues; the Liouville
+// identity (sum of the exponents = period average of trace A, tests/data/closed_form.md) for an
+// elastic blade at mu = 0.3; the rigid flapping blade's real part -gamma/16 at any advance ratio;
+// the RK4 monodromy converging at fourth order in the steps per revolution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "../beam_support.hpp"
+#include "rota/analysis/floquet.hpp"
+#include "rota/analysis/static_equilibrium.hpp"
+#include "rota/core/dense_eigen.hpp"
+#include "rota/core/error.hpp"
+
+using namespace rota;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kRadius = 5.0, kMass = 30.0;
+
+// The modal blade of a case, its basis about the in-vacuo equilibrium (rotating, no air).
+rotor::ModalBlade modal_blade(const beam::StructuralCase& c, int modes, double damping = 0.0) {
+  beam::StructuralCase vacuum = c;
+  vacuum.aero.enabled = false;
+  const beam::BladeModel structure(vacuum);
+  const Eigen::VectorXd q_ref = analysis::solve_static(structure).q;
+  beam::BladeModel model(c);
+  rotor::ModalBasisOptions o;
+  o.modes = modes;
+  o.structural_damping = damping;
+  // the modes alone: the axial dofs as coordinates (the default) are stiff, 100s per rev (their
+  // frequencies set the explicit RK4 step), and linearization about these small responses does
+  // not need them
+  o.axial_dofs = false;
+  return rotor::ModalBlade(model, rotor::build_modal_basis(model, q_ref, o));
+}
+
+// The stiff blade on a spring-restrained flap hinge at the rotor axis of the hover closed-form
+// tests (test_hover_closed_form.cpp): rigid flap frequency nu per rev, Lock number gamma.
+beam::StructuralCase rigid_flapping_blade(double nu, double gamma) {
+  beam::EngineeringProperties ep;
+  ep.mass = kMass;
+  ep.EA = 1e11, ep.GJ = 1e9, ep.EI_flap = 1e10, ep.EI_lag = 1e10, ep.k_m1 = 0.02, ep.k_m2 = 0.02;
+  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.0, kRadius, 6, 300);
+  const double Om = c.rotor.omega(), Ib = kMass * std::pow(kRadius, 3) / 3.0;
+  c.blade.root.flap_hinge = beam::HingeInput{(nu * nu - 1.0) * Ib * Om * Om, 0.0};
+  c.aero.enabled = true;
+  c.aero.airfoil.semichord = 0.05;
+  c.aero.airfoil.drag_coefficient = 0.01;
+  c.aero.air_density = gamma * Ib / (c.aero.airfoil.lift_slope * 2.0 * 0.05 * std::pow(kRadius, 4));
+  return c;
+}
+
+// An elastic soft-in-plane hingeless blade, pretwisted, in air (the hover modal-convergence blade).
+beam::StructuralCase elastic_blade() {
+  beam::EngineeringProperties ep;
+  ep.mass = 10.0, ep.EA = 5e8, ep.GJ = 2.0e4, ep.EI_flap = 3.0e4, ep.EI_lag = 2.0e5, ep.k_m1 = 0.01, ep.k_m2 = 0.05;
+  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.25, 5.0, 8, 300);
+  c.blade.pretwist = {{0.25, 0.0}, {5.0, -8.0}};
+  c.aero.enabled = true;
+  c.aero.airfoil.semichord = 0.15;
+  c.aero.air_density = 1.225;
+  return c;
+}
+
+rotor::Controls forward_flight_controls() {
+  rotor::Controls u;
+  u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
+  u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
+  return u;
+}
+
+// The first-order matrix of the modal system at one azimuth, from its K, C, M.
+Eigen::MatrixXd first_order(rotor::ModalBlade& b, const rotor::Controls& u, double mu, double psi,
+                            const rotor::FourierSeries& y) {
+  const rotor::ModalEvaluation ev = b.evaluate(u, mu, psi, y.value(psi), y.rate(psi), y.acceleration(psi), true);
+  const int m = b.modes();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+  A.topRightCorner(m, m).setIdentity();
+  A.bottomLeftCorner(m, m) = -ev.M.lu().solve(ev.K);
+  A.bottomRightCorner(m, m) = -ev.M.lu().solve(ev.C);
+  return A;
+}
+
+}  // namespace
+
+// mu = 0, constant collective and a constant response (not an equilibrium: a linearization about
+// any state is a constant-coefficient system in hover): A(psi) = A, for 6 elastic modes whose
+// frequencies reach ~9 /rev (1T). Checks:
+//  - RK4 on a constant A is its step polynomial: Phi = P(hA)^N, P(z) = 1 + z + z^2/2 + z^3/6 +
+//    z^4/24, so every exponent must be (N / 2 pi) ln P(h lambda) of an eigenvalue lambda of A
+//    (computed here from evaluate()'s K, C, M) to round-off: 1e-10 (the eigenvalues of the
+//    12 x 12 Phi carry ~1e-14 |Phi|, amplified by N / 2 pi ~ 50). Everything but the integrator's
+//    truncation is thus exact, and the difference from lambda is that truncation:
+//    |s - lambda| <= |lambda| (h |lambda|)^4 / 100 (the leading term is 1/120; with h |lambda|
+//    <= 0.2, 1.3e-5 |lambda| at the fastest mode, 1e-10 at the slowest; 1e-8 everywhere needs
+//    4096 steps, 8192 evaluations, 14 s: not run here);
+//  - the frequency ambiguity is resolved: Im s within that bound of Im lambda up to 9 /rev (a
+//    wrong integer is an error of 1 /rev), shifts up to 8 needed;
+//  - the averaged system is A itself, and the labels are those of the dominant basis coordinate.
+TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
+  const beam::StructuralCase c = elastic_blade();
+  rotor::ModalBlade blade = modal_blade(c, 6);
+  rotor::Controls u;
+  u.collective = 6.0 * kDeg, u.inflow = 0.04;
+  rotor::FourierSeries y(6, 2);
+  y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
+  const Eigen::MatrixXd A = first_order(blade, u, 0.0, 0.0, y);
+  const NonsymmetricEigen exact = nonsymmetric_eigen(A);
+
+  for (int steps : {0}) {
+    analysis::FloquetOptions o;
+    o.steps_per_rev = steps;
+    const analysis::FloquetResult r = analysis::floquet_stability(blade, u, 0.0, y, o);
+    const int N = r.steps_per_rev;
+    const double h = 2.0 * M_PI / N;
+    EXPECT_LT((r.averaged_system - A).cwiseAbs().maxCoeff(), 1e-12 * A.cwiseAbs().maxCoeff());
+    ASSERT_EQ(r.exponents.size(), 6u);  // six complex pairs: every mode oscillates in hover
+    for (const analysis::FloquetExponent& e : r.exponents) {
+      // the eigenvalue of A this exponent belongs to: the closest one
+      std::complex<double> lambda = exact.values(0);
+      for (int k = 0; k < exact.values.size(); ++k)
+        if (std::abs(exact.values(k) - e.s) < std::abs(lambda - e.s)) lambda = exact.values(k);
+      const std::complex<double> z = h * lambda;
+      const std::complex<double> P = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+      const std::complex<double> rk4 = double(N) * std::log(P) / (2.0 * M_PI);
+      // the RK4 exponent has the same frequency branch as lambda (h |lambda| << 1)
+      EXPECT_NEAR(std::abs(e.s - rk4), 0.0, 1e-10) << e.label << " " << N;
+      EXPECT_LT(std::abs(e.s - lambda), std::abs(lambda) * std::pow(h * std::abs(lambda), 4) / 100.0) << e.label;
+      EXPECT_GE(e.s.imag(), 0.0);
+      Eigen::Index dominant;
+      e.vector.head(6).cwiseAbs().maxCoeff(&dominant);
+      EXPECT_EQ(e.label, blade.basis().labels[dominant]);
+    }
+    // the highest modes of the basis oscillate at several per rev: the shift was really needed
+    int largest = 0;
+    for (const auto& e : r.exponents) largest = std::max(largest, std::abs(e.shift));
+    EXPECT_GE(largest, 3);
+  }
+}
+
+// Liouville: prod Lambda = exp(int_0^2pi trace A), i.e. sum of the exponents = mean trace A.
+// Elastic blade, 5 modes, mu = 0.3, cyclic pitch, about y = 0 (the identity holds about any
+// periodic state). The mean trace is the trapezoidal rule on 2N samples (spectrally accurate), so
+// the difference is RK4's: Re of (N / 2 pi) ln P(h lambda) - lambda, for a lightly damped mode
+// ~ omega theta^5 / 144 with theta = h omega <= 0.2 (automatic steps): 1.4e-5 per rev at the
+// fastest mode (6.4 /rev), the others far less. Held to 3e-5 absolute (the mean trace is ~ -1.1
+// per rev, aerodynamic damping), and the defect must fall as h^5 (x 32 per halving; >= 16 asked).
+TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
+  const beam::StructuralCase c = elastic_blade();
+  rotor::ModalBlade blade = modal_blade(c, 5);
+  const rotor::Controls u = forward_flight_controls();
+  const rotor::FourierSeries y(5, 0);
+  const analysis::FloquetResult r = analysis::floquet_stability(blade, u, 0.3, y);
+  std::printf("steps %d  sum of exponents %.12f  mean trace %.12f  difference %.3e\n", r.steps_per_rev,
+              r.exponent_sum, r.mean_trace, r.exponent_sum - r.mean_trace);
+  EXPECT_LT(r.mean_trace, 0.0);
+  EXPECT_NEAR(r.exponent_sum, r.mean_trace, 3e-5);
+  analysis::FloquetOptions coarse;
+  coarse.steps_per_rev = r.steps_per_rev / 2;
+  const analysis::FloquetResult rc = analysis::floquet_stability(blade, u, 0.3, y, coarse);
+  std::printf("steps %d: difference %.3e\n", rc.steps_per_rev, rc.exponent_sum - rc.mean_trace);
+  EXPECT_GT(std::abs(rc.exponent_sum - rc.mean_trace), 16.0 * std::abs(r.exponent_sum - r.mean_trace));
+  EXPECT_TRUE(r.stable());
+  for (const auto& e : r.exponents) std::printf("  %-3s s = %+.6f %+.6fi  shift %d\n", e.label.c_str(), e.s.real(), e.s.imag(), e.shift);
+}
+
+// The rigid flapping blade, the flap mode alone: beta'' + (gamma/8)(1 + 4/3 mu sin psi) beta' + ...
+// = 0 has the multiplier product exp(-2 pi gamma / 8), so a complex pair has Re s = -gamma/16 at
+// every mu (closed_form.md). The model differs from the classical equation in three ways that
+// the 2 % (issue's) tolerance covers, each quantified here:
+//  - reverse flow: the model carries no lift where U_eta < 0 (r < -mu sin psi on the retreating
+//    side), where the classical linear lift, extended there, is a NEGATIVE damping. Without it
+//    the mean damping coefficient is (gamma/8)(1 + mu^4/16) (the integral of
+//    (gamma/2) r^2 (r + mu sin psi) over the forward-flow span r > max(0, -mu sin psi)), so
+//    Re s = -(gamma/16)(1 + mu^4/16): -0.81 % at mu = 0.6, 0.16 % at 0.4, 0.01 % at 0.2;
+//  - apparent mass (M = 1 + 0.6 % at gamma = 8 here) lowers |Re s| by its share;
+//  - profile drag adds damping (C_d0 / a ~ 0.2 % in hover, growing slowly with mu).
+// The last two are the hover offset (-0.18 % at gamma 4, -0.51 % at 8). So two checks: Re s
+// within 2 % of -gamma/16, and Re s / (-(gamma/16)(1 + mu^4/16)) equal to its hover value to
+// 3e-4 (the drag's growth with mu: 1.2e-4 at mu = 0.6). And the RK4 check Re s = mean_trace / 2
+// (Liouville for one mode) to 2 |s| (h |s|)^4 / 120 (2e-6 at the 64 steps the rule takes).
+// At nu = 1.2, gamma = 8 the flap frequency falls with mu from 1.09 /rev and locks in at 1 /rev
+// between mu = 0.4 and 0.5 (real multipliers: the classical equation does the same, at
+// mu ~ 0.45; the periodic stiffness (gamma/8)(4/3 mu cos psi + mu^2 sin 2 psi) drives it):
+// there the two real exponents have Im = 1 and their MEAN real part obeys the same checks.
+TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
+  for (double nu : {1.0, 1.2})
+    for (double gamma : {4.0, 8.0}) {
+      const beam::StructuralCase c = rigid_flapping_blade(nu, gamma);
+      rotor::ModalBlade blade = modal_blade(c, 1);
+      ASSERT_EQ(blade.basis().labels.front(), "1F");
+      double hover_ratio = NAN;
+      for (double mu : {0.0, 0.2, 0.4, 0.6}) {
+        const analysis::FloquetResult r = analysis::floquet_stability(blade, {}, mu, rotor::FourierSeries(1, 0));
+        ASSERT_GE(r.exponents.size(), 1u);
+        ASSERT_LE(r.exponents.size(), 2u);
+        double re = r.exponents.front().s.real();
+        if (r.exponents.size() == 2) {
+          re = 0.5 * (r.exponents[0].s.real() + r.exponents[1].s.real());
+          EXPECT_TRUE(nu == 1.2 && gamma == 8.0 && mu > 0.4) << "lock-in where not expected: nu " << nu << " gamma "
+                                                              << gamma << " mu " << mu;
+          for (const auto& e : r.exponents) EXPECT_NEAR(e.s.imag(), 1.0, 1e-12);
+        }
+        const analysis::FloquetExponent& e = r.exponents.front();
+        const double classical = -gamma / 16.0, forward_flow = classical * (1.0 + std::pow(mu, 4) / 16.0);
+        if (mu == 0.0) hover_ratio = re / forward_flow;
+        std::printf("nu %.1f gamma %.0f mu %.1f: Re s %.6f  -gamma/16 %.6f (%+.3f %%)  reverse-flow formula %.6f "
+                    "(%+.3f %%)  Im s %.5f%s\n",
+                    nu, gamma, mu, re, classical, 100.0 * (re / classical - 1.0), forward_flow,
+                    100.0 * (re / forward_flow - 1.0), e.s.imag(), r.exponents.size() == 2 ? " (real pair)" : "");
+        EXPECT_EQ(e.label, "1F");
+        EXPECT_NEAR(re, classical, 0.02 * std::abs(classical)) << "nu " << nu << " gamma " << gamma << " mu " << mu;
+        EXPECT_NEAR(re / forward_flow, hover_ratio, 3e-4) << "nu " << nu << " gamma " << gamma << " mu " << mu;
+        const double h = 2.0 * M_PI / r.steps_per_rev, rk4 = 2.0 * std::abs(e.s) * std::pow(h * std::abs(e.s), 4) / 120.0;
+        EXPECT_NEAR(re, 0.5 * r.mean_trace, rk4);
+        if (mu == 0.0) {
+          EXPECT_NEAR(e.s.imag(), std::sqrt(nu * nu - classical * classical), 0.01 * nu);
+        }
+      }
+    }
+}
+
+// The monodromy converges at fourth order in the RK4 steps: the 5-mode elastic blade at mu = 0.3
+// about a small 1/rev response, the error of Phi and of the exponents against 1024 steps. Then
+// the sampled coefficients (coefficient_samples S: the blade linearized at S azimuths, A
+// interpolated in between) against the direct reference at the same 1024 steps: spectral in S
+// but for the reverse-flow kink. Both tables are printed (and in the report).
+TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
+  const beam::StructuralCase c = elastic_blade();
+  rotor::ModalBlade blade = modal_blade(c, 5);
+  const rotor::Controls u = forward_flight_controls();
+  rotor::FourierSeries y(5, 1);
+  y.coefficients(0, 0) = 0.02, y.coefficients(0, 1) = 0.004, y.coefficients(1, 2) = -0.003;
+  auto run = [&](int steps, int samples) {
+    analysis::FloquetOptions o;
+    o.steps_per_rev = steps;
+    o.coefficient_samples = samples;
+    return analysis::floquet_stability(blade, u, 0.3, y, o);
+  };
+  auto exponent_error = [](const analysis::FloquetResult& a, const analysis::FloquetResult& b) {
+    double ds = 0.0;
+    for (std::size_t i = 0; i < a.exponents.size(); ++i) ds = std::max(ds, std::abs(a.exponents[i].s - b.exponents[i].s));
+    return ds;
+  };
+  const analysis::FloquetResult ref = run(1024, 0);
+  std::printf("automatic steps per rev: %d\n", analysis::automatic_steps_per_rev(first_order(blade, u, 0.3, 0.0, y)));
+  std::printf("%6s %12s %12s %8s\n", "steps", "|dPhi|/|Phi|", "max|ds|", "ratio");
+  double previous = NAN;
+  std::vector<double> errors;
+  for (int steps : {32, 64, 128, 256, 512}) {
+    const analysis::FloquetResult r = run(steps, 0);
+    const double e = (r.monodromy - ref.monodromy).norm() / ref.monodromy.norm();
+    std::printf("%6d %12.3e %12.3e %8.2f\n", steps, e, exponent_error(r, ref), previous / e);
+    errors.push_back(e);
+    previous = e;
+  }
+  // from 64 steps on, each halving of h cuts the error by ~16 (12 allows for the higher terms);
+  // at 512 the error is 16/15 of the 512-step truncation, (2 pi 6.4)(h 6.4)^4 / 120 ~ 1.3e-5
+  for (std::size_t i = 2; i < errors.size(); ++i) EXPECT_GT(errors[i - 1] / errors[i], 12.0) << i;
+  EXPECT_LT(errors.back(), 3e-5);
+  std::printf("%8s %12s %12s\n", "samples", "|dPhi|/|Phi|", "max|ds|");
+  for (int S : {12, 24, 36, 48, 72}) {
+    const analysis::FloquetResult r = run(1024, S);
+    std::printf("%8d %12.3e %12.3e\n", S, (r.monodromy - ref.monodromy).norm() / ref.monodromy.norm(),
+                exponent_error(r, ref));
+  }
+}
+
+// Non-finite input never returns exponents.
+TEST(FloquetErrors, NonFiniteResponseThrows) {
+  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 6.0), 1);
+  rotor::FourierSeries y(1, 0);
+  y.coefficients(0, 0) = NAN;
+  EXPECT_THROW(analysis::floquet_stability(blade, {}, 0.3, y), ConvergenceError);
+  EXPECT_THROW(analysis::floquet_stability(blade, {}, 0.3, rotor::FourierSeries(2, 0)), std::invalid_argument);
+}

@@ -1,0 +1,221 @@
+// Time marching of the nonlinear modal equations to the periodic response (an independent check of
+// the harmonic balance): in hover it settles on the constant modal equilibrium; at mu = 0.3 the
+// last revolution repeats, the fitted series satisfies the equations, the hub loads of the
+// root-load samples hold only p N_b / rev; and the decay of the transient between revolutions is
+// the Floquet monodromy of the periodic response it reaches (the two modules check each other).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "../beam_support.hpp"
+#include "rota/analysis/floquet.hpp"
+#include "rota/analysis/static_equilibrium.hpp"
+#include "rota/analysis/time_marching.hpp"
+#include "rota/core/error.hpp"
+
+using namespace rota;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+rotor::ModalBlade modal_blade(const beam::StructuralCase& c, int modes, double damping) {
+  beam::StructuralCase vacuum = c;
+  vacuum.aero.enabled = false;
+  const Eigen::VectorXd q_ref = analysis::solve_static(beam::BladeModel(vacuum)).q;
+  beam::BladeModel model(c);
+  rotor::ModalBasisOptions o;
+  o.modes = modes;
+  o.structural_damping = damping;
+  // the modes alone: the axial dofs as coordinates (the default) are stiff, 100s per rev (their
+  // frequencies set the explicit RK4 step), and linearization about these small responses does
+  // not need them
+  o.axial_dofs = false;
+  return rotor::ModalBlade(model, rotor::build_modal_basis(model, q_ref, o));
+}
+
+// The soft-in-plane elastic hingeless blade of the Floquet tests, 4 blades.
+beam::StructuralCase elastic_blade() {
+  beam::EngineeringProperties ep;
+  ep.mass = 10.0, ep.EA = 5e8, ep.GJ = 2.0e4, ep.EI_flap = 3.0e4, ep.EI_lag = 2.0e5, ep.k_m1 = 0.01, ep.k_m2 = 0.05;
+  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.25, 5.0, 8, 300);
+  c.rotor.blades = 4;
+  c.blade.pretwist = {{0.25, 0.0}, {5.0, -8.0}};
+  c.aero.enabled = true;
+  c.aero.airfoil.semichord = 0.15;
+  c.aero.air_density = 1.225;
+  return c;
+}
+
+// The rigid blade on a flap hinge at the axis (test_hover_closed_form.cpp), flap frequency nu.
+beam::StructuralCase rigid_flapping_blade(double nu, double gamma) {
+  const double R = 5.0, mass = 30.0;
+  beam::EngineeringProperties ep;
+  ep.mass = mass;
+  ep.EA = 1e11, ep.GJ = 1e9, ep.EI_flap = 1e10, ep.EI_lag = 1e10, ep.k_m1 = 0.02, ep.k_m2 = 0.02;
+  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.0, R, 6, 300);
+  const double Om = c.rotor.omega(), Ib = mass * R * R * R / 3.0;
+  c.blade.root.flap_hinge = beam::HingeInput{(nu * nu - 1.0) * Ib * Om * Om, 0.0};
+  c.aero.enabled = true;
+  c.aero.airfoil.semichord = 0.05;
+  c.aero.air_density = gamma * Ib / (c.aero.airfoil.lift_slope * 2.0 * 0.05 * std::pow(R, 4));
+  return c;
+}
+
+double inf_norm(const Eigen::VectorXd& x) { return x.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+// Hover (mu = 0), 8 deg collective, from y = 0: the response settles on the constant equilibrium.
+// 4 modes with 5 % structural damping (the lightly damped lag mode would otherwise need hundreds
+// of revolutions to decay to 1e-9). Checks: the modal equations vanish along the last revolution
+// (|f| <= 1e-7 of the load |f(0)| at rest: the periodicity tolerance 1e-9 times the ~10-100
+// amplification of a lightly damped transient between x and f), the harmonics vanish (1e-7 of
+// the mean), and the mean is the modal equilibrium found by Newton on f(y, 0, 0) = 0 (1e-7).
+TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
+  rotor::ModalBlade blade = modal_blade(elastic_blade(), 4, 0.05);
+  rotor::Controls u;
+  u.collective = 8.0 * kDeg, u.inflow = 0.05;
+  analysis::TimeMarchingOptions o;
+  o.tolerance = 1e-9;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
+  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.0, zero, o);
+  std::printf("hover: %d revolutions, %d steps/rev, %d evaluations (%d with M), periodicity %.2e\n", r.revolutions,
+              r.steps_per_rev, r.evaluations, r.mass_updates, r.periodicity_error);
+  EXPECT_LE(r.periodicity_error, o.tolerance);
+
+  const double load = inf_norm(blade.evaluate(u, 0.0, 0.0, zero, zero, zero, false).f);
+  for (int i = 0; i < 12; ++i) {
+    const double psi = 2.0 * M_PI * i / 12.0;
+    const Eigen::VectorXd f =
+        blade.evaluate(u, 0.0, psi, r.response.value(psi), r.response.rate(psi), r.response.acceleration(psi), false).f;
+    EXPECT_LT(inf_norm(f), 1e-7 * load) << "psi " << psi;
+  }
+  const Eigen::VectorXd mean = r.response.coefficients.col(0);
+  EXPECT_LT(r.response.coefficients.rightCols(r.response.coefficients.cols() - 1).cwiseAbs().maxCoeff(),
+            1e-7 * inf_norm(mean));
+  Eigen::VectorXd y = zero;  // Newton on the static modal equations
+  for (int it = 0; it < 20; ++it) {
+    const rotor::ModalEvaluation ev = blade.evaluate(u, 0.0, 0.0, y, zero, zero, true);
+    y -= ev.K.lu().solve(ev.f);
+  }
+  EXPECT_LT(inf_norm(mean - y), 1e-7 * inf_norm(y));
+}
+
+// mu = 0.3, trimmed-like controls held fixed, 5 modes, 5 % structural damping, from y = 0:
+//  - the last revolution repeats to the tolerance;
+//  - the series fitted to the last revolution satisfies the modal equations along it, better as
+//    harmonics are added: the response holds harmonics up to the fastest mode and beyond (the
+//    lift switched off in reverse flow is a kink along psi: a slowly decaying spectrum, 1e-4 at
+//    the 10th harmonic here), and f weighs them by n^2 through y''. Printed, the residual must
+//    fall by 10 from 10 to 40 harmonics and stay below 2e-3 of the load at 40 (then limited
+//    by the RK4 and spectral-differentiation error of the samples);
+//  - the root-load samples are those of the fitted response, to the same order;
+//  - the hub loads of the 4 blades hold only the 4/rev, 8/rev harmonics: the others cancel to
+//    round-off (1e-10 of the mean thrust), while the 4/rev is well above it.
+TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
+  const beam::StructuralCase c = elastic_blade();
+  rotor::ModalBlade blade = modal_blade(c, 5, 0.05);
+  rotor::Controls u;
+  u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
+  u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
+  analysis::TimeMarchingOptions o;
+  o.harmonics = 10;
+  o.load_samples = 24;
+  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(5), o);
+  std::printf("mu 0.3: %d revolutions, %d steps/rev, %d evaluations (%d with M), periodicity %.2e\n", r.revolutions,
+              r.steps_per_rev, r.evaluations, r.mass_updates, r.periodicity_error);
+  EXPECT_LE(r.periodicity_error, o.tolerance);
+  ASSERT_EQ(r.root.size(), 24u);
+  ASSERT_EQ(int(r.samples.size()), r.steps_per_rev);
+
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(5);
+  const double load = inf_norm(blade.evaluate(u, 0.3, 0.0, zero, zero, zero, false).f);
+  double root_scale = 0.0;
+  for (const auto& L : r.root) root_scale = std::max(root_scale, L.cwiseAbs().maxCoeff());
+  std::vector<double> residual;
+  for (int harmonics : {10, 20, 40}) {
+    const rotor::FourierSeries y = rotor::FourierSeries::fit(r.samples, harmonics);
+    double f_max = 0.0, root_max = 0.0;
+    for (int i = 0; i < 24; ++i) {
+      const double psi = 2.0 * M_PI * i / 24.0;
+      const rotor::ModalEvaluation ev = blade.evaluate(u, 0.3, psi, y.value(psi), y.rate(psi), y.acceleration(psi), false);
+      f_max = std::max(f_max, inf_norm(ev.f));
+      root_max = std::max(root_max, (ev.root - r.root[i]).cwiseAbs().maxCoeff());
+    }
+    std::printf("  %2d harmonics: max |f| / load %.2e, max root-load difference / max root load %.2e\n", harmonics,
+                f_max / load, root_max / root_scale);
+    residual.push_back(f_max / load);
+    if (harmonics == 40) EXPECT_LT(root_max, 2e-5 * root_scale);
+  }
+  EXPECT_LT(residual.back(), 0.1 * residual.front());
+  EXPECT_LT(residual.back(), 2e-3);
+  const rotor::HubLoads hub = rotor::hub_loads(r.root, 4, 11);
+  const double thrust = std::abs(hub.mean(2));
+  EXPECT_GT(thrust, 0.0);
+  for (int n = 1; n <= 11; ++n) {
+    const double a = hub.harmonic(n).amplitude().maxCoeff();
+    if (n % 4 != 0) {
+      EXPECT_LT(a, 1e-10 * thrust) << n << "/rev";
+    }
+  }
+  EXPECT_GT(hub.harmonic(4).amplitude().maxCoeff(), 1e-6 * thrust);
+  std::printf("mean Fz %.2f N, 4/rev |F| %.3e N\n", hub.mean(2), hub.harmonic(4).amplitude().head(3).maxCoeff());
+}
+
+// The two modules check each other: near the periodic response the revolution-to-revolution
+// change d_r = x_{r+1} - x_r obeys d_{r+1} = Phi d_r with Phi the Floquet monodromy about that
+// response (the rigid flapping blade at mu = 0.3 with collective and cyclic pitch: a mildly
+// nonlinear 1-mode system; |Lambda| = exp(-2 pi gamma/16) = 0.21 per rev at gamma = 4). The same
+// RK4 steps in both. Tolerance 1e-4 of |d_{r+1}| (seen: 1e-6 to 3e-5): the quadratic terms of the
+// nonlinear map are ~|d_r| / |x| <= 1e-4 relative where checked, the Fourier fit of the response
+// (12 harmonics) and the two RK4 discretizations (of the nonlinear and of the variational
+// equation) differ at (h omega)^4 ~ 1e-6, and the smallest d lose digits to round-off.
+// NB: with the modes alone as basis (axial_dofs = false) a flap rotation stretches the blade
+// (the linear mode has no foreshortening) and EA = 1e11 turns beta ~ 0.05 into a huge spurious
+// tension: the linearized flap frequency about this response is 4.07 /rev, not ~1.07. Both
+// modules see the same equations, so the check stands; the physics wants the axial dofs.
+TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
+  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 4.0), 1, 0.0);
+  rotor::Controls u;
+  u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
+  analysis::TimeMarchingOptions o;
+  o.steps_per_rev = 96;
+  o.harmonics = 12;
+  o.tolerance = 1e-11;
+  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
+  analysis::FloquetOptions fo;
+  fo.steps_per_rev = r.steps_per_rev;
+  const analysis::FloquetResult f = analysis::floquet_stability(blade, u, 0.3, r.response, fo);
+  std::printf("flap: %d revolutions, Floquet s = %.6f%+.6fi, |Lambda| = %.5f\n", r.revolutions, f.exponents[0].s.real(),
+              f.exponents[0].s.imag(), std::abs(f.exponents[0].multiplier));
+  int checked = 0;
+  const double x_size = inf_norm(r.starts.back());
+  for (std::size_t k = 0; k + 2 < r.starts.size(); ++k) {
+    const Eigen::VectorXd d0 = r.starts[k + 1] - r.starts[k], d1 = r.starts[k + 2] - r.starts[k + 1];
+    if (inf_norm(d0) > 1e-4 * x_size || inf_norm(d1) < 1e-9 * x_size) continue;  // linear, above round-off
+    const double e = inf_norm(d1 - f.monodromy * d0) / inf_norm(d1);
+    std::printf("  rev %zu: |d| %.2e, |d' - Phi d| / |d'| = %.2e\n", k, inf_norm(d0), e);
+    EXPECT_LT(e, 1e-4) << "revolution " << k;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+// Not periodic within the revolutions allowed: an error with the history, never a result.
+TEST(TimeMarching, NotConvergedThrowsWithTheHistory) {
+  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 4.0), 1, 0.0);
+  rotor::Controls u;
+  u.collective = 6.0 * kDeg;
+  analysis::TimeMarchingOptions o;
+  o.max_revolutions = 2;
+  try {
+    analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
+    FAIL() << "no error";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("periodicity error by revolution"), std::string::npos) << e.what();
+  }
+  o.load_samples = 6;  // not a multiple of the 4 blades
+  EXPECT_THROW(analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o), std::invalid_argument);
+}

@@ -85,6 +85,103 @@ std::string history_text(const std::vector<double>& h) {
   return s.str();
 }
 
+// The generalized-alpha method (Chung and Hulbert 1993; see TimeScheme::newmark), N steps per rev;
+// root loads at n azimuths. The equations are met at the intermediate point: accelerations at
+// n + 1 - alpha_m, the rest at n + 1 - alpha_f. rho_inf = 0.5 damps the axial dofs' free
+// oscillation (hundreds per rev, which the trapezoidal rule would keep ringing forever) while the
+// modes below 10/rev keep second-order accuracy and a numerical damping of order (omega h)^3.
+TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, Eigen::VectorXd y,
+                                 Eigen::VectorXd v, Eigen::VectorXd a, const TimeMarchingOptions& o) {
+  const int m = blade.modes(), n = o.load_samples;
+  int N = o.steps_per_rev > 0 ? o.steps_per_rev : 144;
+  N = n * ((N + n - 1) / n);
+  const double h = 2.0 * M_PI / N, rho = 0.5;
+  const double am = (2.0 * rho - 1.0) / (rho + 1.0), af = rho / (rho + 1.0);
+  const double gamma = 0.5 - am + af, beta = 0.25 * (1.0 - am + af) * (1.0 - am + af);
+  TimeMarchingResult out;
+  out.steps_per_rev = N;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  auto refresh = [&](double psi, const Eigen::VectorXd& yy, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
+    const rotor::ModalEvaluation ev = blade.evaluate(u, mu, psi, yy, vv, aa, true);
+    lu.compute((1.0 - am) * ev.M + (1.0 - af) * ((gamma * h) * ev.C + (beta * h * h) * ev.K));
+    ++out.mass_updates, ++out.evaluations;
+  };
+  auto state = [&] {
+    Eigen::VectorXd x(2 * m);
+    x << y, v;
+    return x;
+  };
+  // a consistent start: y'' from f(y, y', y'') = 0 at psi = 0
+  refresh(0.0, y, v, a);
+  for (int it = 0; it < o.max_acceleration_iterations; ++it) {
+    const Eigen::VectorXd da = lu.solve(blade.evaluate(u, mu, 0.0, y, v, a, false).f);
+    ++out.evaluations;
+    a -= da;
+    if (inf_norm(da) <= o.acceleration_tolerance * (inf_norm(a) + inf_norm(y) + 1e-300)) break;
+  }
+  out.starts.push_back(state());
+  std::vector<Eigen::VectorXd> samples(N);
+  std::vector<rotor::Load6> root(n);
+  const int per_sample = N / n;
+  for (int rev = 1; rev <= o.max_revolutions; ++rev) {
+    for (int k = 0; k < N; ++k) {
+      samples[k] = y;
+      const double psi1 = (k + 1) * h;
+      if (k % o.jacobian_interval == 0) refresh(k * h, y, v, a);
+      const Eigen::VectorXd yp = y + h * v + (h * h * (0.5 - beta)) * a, vp = v + (h * (1.0 - gamma)) * a;
+      Eigen::VectorXd a1 = a;
+      rotor::ModalEvaluation ev;
+      bool converged = false;
+      for (int it = 0; it < o.max_acceleration_iterations && !converged; ++it) {
+        const Eigen::VectorXd y1 = yp + (beta * h * h) * a1, v1 = vp + (gamma * h) * a1;
+        ev = blade.evaluate(u, mu, k * h + (1.0 - af) * h, (1.0 - af) * y1 + af * y, (1.0 - af) * v1 + af * v,
+                            (1.0 - am) * a1 + am * a, false);
+        ++out.evaluations;
+        const Eigen::VectorXd da = lu.solve(ev.f);
+        a1 -= da;
+        converged = inf_norm(da) <= o.acceleration_tolerance * (inf_norm(a1) + inf_norm(y) + 1e-300);
+        if (!converged && it == 5) refresh(psi1, yp + (beta * h * h) * a1, vp + (gamma * h) * a1, a1);
+      }
+      if (!converged || !a1.allFinite())
+        throw ConvergenceError("time marching: the implicit step did not converge in revolution " + std::to_string(rev) +
+                               "; periodicity error by revolution: " + history_text(out.history));
+      y = yp + (beta * h * h) * a1;
+      v = vp + (gamma * h) * a1;
+      a = a1;
+      if ((k + 1) % per_sample == 0) {
+        // the method's own acceleration is first-order accurate only; the inertial loads take
+        // the acceleration that meets the equations at psi_n+1 with y, y' there
+        Eigen::VectorXd ac = a;
+        for (int it = 0; it < 8; ++it) {
+          ev = blade.evaluate(u, mu, psi1, y, v, ac, false);
+          ++out.evaluations;
+          const Eigen::VectorXd da = lu.solve(ev.f);
+          ac -= da;
+          if (inf_norm(da) <= o.acceleration_tolerance * (inf_norm(ac) + inf_norm(y) + 1e-300)) break;
+        }
+        root[((k + 1) / per_sample) % n] = blade.evaluate(u, mu, psi1, y, v, ac, false).root;
+        ++out.evaluations;
+      }
+    }
+    const Eigen::VectorXd x = state();
+    const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
+    out.history.push_back(e);
+    out.starts.push_back(x);
+    if (o.progress) o.progress(rev, e);
+    if (e <= o.tolerance) {
+      out.revolutions = rev;
+      out.periodicity_error = e;
+      out.response = rotor::FourierSeries::fit(samples, o.harmonics);
+      out.samples = std::move(samples);
+      out.root = std::move(root);
+      return out;
+    }
+  }
+  throw ConvergenceError("time marching: no periodic response in " + std::to_string(o.max_revolutions) +
+                         " revolutions (tolerance " + history_text({o.tolerance}) +
+                         "); periodicity error by revolution: " + history_text(out.history));
+}
+
 TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, Eigen::VectorXd y,
                          Eigen::VectorXd v, Eigen::VectorXd a, const TimeMarchingOptions& o) {
   const int m = blade.modes();
@@ -96,6 +193,7 @@ TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, dou
   if (n <= 0 || blades <= 0 || n % blades != 0)
     throw std::invalid_argument("time marching: load_samples (" + std::to_string(n) + ") must be a multiple of the " +
                                 std::to_string(blades) + " blades");
+  if (o.scheme == TimeScheme::newmark) return march_newmark(blade, u, mu, y, v, a, o);
   int N = o.steps_per_rev > 0 ? o.steps_per_rev : automatic_steps_per_rev(first_order(blade, u, mu, y, v, a));
   N = n * ((N + n - 1) / n);  // the load samples on steps
   if (N < 2 * o.harmonics + 2)

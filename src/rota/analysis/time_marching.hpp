@@ -17,7 +17,15 @@
 
 namespace rota::analysis {
 
+// rk4: explicit, fourth order, its step bound by the fastest coordinate (the axial dofs: hundreds
+// per rev); newmark: the generalized-alpha member of the Newmark family (rho_inf = 0.5), implicit,
+// second order, unconditionally stable and dissipative at high frequency, Newton on y'' with its
+// Jacobian refreshed every `jacobian_interval` steps: the one for a basis with the axial dofs.
+enum class TimeScheme { rk4, newmark };
+
 struct TimeMarchingOptions {
+  TimeScheme scheme = TimeScheme::rk4;
+  int jacobian_interval = 8;  // newmark: steps between Jacobian refreshes (and when Newton stalls)
   // RK4 steps per revolution; 0: the Floquet rule (analysis::automatic_steps_per_rev: the fastest
   // mode of the system at the start, axial dofs included; an explicit method must resolve it),
   // rounded up to a multiple of load_samples (so that the load samples fall on steps).

@@ -25,6 +25,88 @@ Vec3<T> rotate_back(const Mat3<double>& A, const Vec3<T>& x) {  // A^T x
   return y;
 }
 
+// One element's residual contributions (at its local dofs, through the junction map for the tip's
+// first element) and its share of the root loads (rotating hub frame): the value and, for a dual
+// scalar, the directional derivatives of whatever directions its local dofs were seeded with.
+template <typename T>
+void element_motion(const BladeModel::Element& e, const Vec3<double>& om, double load, const AirContext& air,
+                    std::array<T, kElementDofs> q, std::array<T, kElementDofs> qd, std::array<T, kElementDofs> qdd,
+                    std::array<T, kElementDofs>& r, std::array<T, 6>& root) {
+  using DN = Dual<T, kNodeDofs>;
+  std::array<std::array<T, kNodeDofs>, kNodeDofs> L{};
+  if (e.junction) {
+    using J = Jet<DN>;
+    std::array<J, kNodeDofs> in;
+    for (int i = 0; i < kNodeDofs; ++i) in[i] = J::motion(DN::variable(q[i], i), DN(qd[i]), DN(qdd[i]));
+    const std::array<J, kNodeDofs> out = junction_map(in, e.junction_geometry);
+    for (int i = 0; i < kNodeDofs; ++i) {
+      q[i] = out[i].c0.v, qd[i] = out[i].rate().v, qdd[i] = out[i].acceleration().v;
+      for (int j = 0; j < kNodeDofs; ++j) L[i][j] = out[i].c0.d[j];
+    }
+  }
+  r.fill(T(0.0));
+  Vec3<T> F{T(0.0), T(0.0), T(0.0)}, Mo{T(0.0), T(0.0), T(0.0)};  // element components
+  auto locals = [](const ShapeMatrix& N, const std::array<T, kElementDofs>& x) {
+    Locals<T> k;
+    for (int i = 0; i < kLocals; ++i) {
+      T s(0.0);
+      for (int j = 0; j < kElementDofs; ++j)
+        if (N(i, j) != 0.0) s += N(i, j) * x[j];
+      k[i] = s;
+    }
+    return k;
+  };
+  auto scatter = [&](const ShapeMatrix& N, const Locals<T>& f, double w) {
+    for (int j = 0; j < kElementDofs; ++j)
+      for (int i = 0; i < kLocals; ++i)
+        if (N(i, j) != 0.0) r[j] += (w * N(i, j)) * f[i];
+  };
+  for (size_t g = 0; g < e.points.size(); ++g) {
+    const ShapeMatrix& N = e.shapes[g];
+    const Locals<T> k = locals(N, q), kd = locals(N, qd), kdd = locals(N, qdd);
+    PointData p = e.points[g];
+    p.omega = om;
+    for (double& f : p.force) f *= load;
+    const double w = e.weights[g];
+    scatter(N, point_forces(k, kd, kdd, p), w);
+    // force summation: d'Alembert loads, the applied distributed force, the airloads
+    const SectionMotion<T> m = section_motion(k, kd, kdd, p);
+    auto [Fi, Mi] = section_inertia_loads(m, p.section);
+    const Vec3<T> Fp{T(p.force[0]), T(p.force[1]), T(p.force[2])};
+    const Vec3<T> arm = cross_t(m.pos[0], Fp);
+    for (int c = 0; c < 3; ++c) Fi[c] += Fp[c], Mi[c] += arm[c];
+    if (air.aero) {
+      const PointAirloads<T> a = point_airloads(k, kd, kdd, p, e.air_at(p, air), *air.aero);
+      scatter(N, aero_generalized_forces(a, k, p), w);
+      const Vec3<T> am = cross_t(m.pos[0], a.force);
+      for (int c = 0; c < 3; ++c) Fi[c] += a.force[c], Mi[c] += am[c] + a.moment[c];
+    }
+    for (int c = 0; c < 3; ++c) F[c] += w * Fi[c], Mo[c] += w * Mi[c];
+  }
+  if (e.tip_loaded) {
+    const Locals<T> k = locals(e.tip_shape, q);
+    const Vec3<double> Ft{e.tip_force[0] * load, e.tip_force[1] * load, e.tip_force[2] * load};
+    const Vec3<double> Mt{e.tip_moment[0] * load, e.tip_moment[1] * load, e.tip_moment[2] * load};
+    scatter(e.tip_shape, point_load_forces(k, e.tip_point, Ft, Mt), 1.0);
+    const Vec3<T> pos{k[kLu] + (e.tip_point.origin[0] + e.tip_point.x), k[kLv] + e.tip_point.origin[1],
+                      k[kLw] + e.tip_point.origin[2]};
+    const Vec3<T> Fv{T(Ft[0]), T(Ft[1]), T(Ft[2])};
+    const Vec3<T> arm = cross_t(pos, Fv);
+    for (int c = 0; c < 3; ++c) F[c] += Fv[c], Mo[c] += arm[c] + Mt[c];
+  }
+  if (e.junction) {
+    std::array<T, kNodeDofs> head;
+    for (int j = 0; j < kNodeDofs; ++j) {
+      T s(0.0);
+      for (int i = 0; i < kNodeDofs; ++i) s += L[i][j] * r[i];
+      head[j] = s;
+    }
+    for (int j = 0; j < kNodeDofs; ++j) r[j] = head[j];
+  }
+  const Vec3<T> Fr = rotate_back(e.from_rotating, F), Mr = rotate_back(e.from_rotating, Mo);
+  for (int c = 0; c < 3; ++c) root[c] = Fr[c], root[3 + c] = Mr[c];
+}
+
 }  // namespace
 
 template <typename T>
@@ -33,88 +115,13 @@ void BladeModel::evaluate_full(const std::vector<T>& Q, const std::vector<T>& Qd
   R.assign(dofs_.full_count, T(0.0));
   root.fill(T(0.0));
   const AirContext air = air_context(true);
-  const double load = load_factor_;
   for (const Element& e : elements_) {
-    // local dofs, through the junction map for the tip's first element (its Jacobian L for the
-    // residual's transformation back to the junction dofs)
-    using DN = Dual<T, kNodeDofs>;
-    std::array<T, kElementDofs> q, qd, qdd;
+    std::array<T, kElementDofs> q, qd, qdd, r;
     for (int i = 0; i < kElementDofs; ++i) q[i] = Q[e.full[i]], qd[i] = Qd[e.full[i]], qdd[i] = Qdd[e.full[i]];
-    std::array<std::array<T, kNodeDofs>, kNodeDofs> L{};
-    if (e.junction) {
-      using J = Jet<DN>;
-      std::array<J, kNodeDofs> in;
-      for (int i = 0; i < kNodeDofs; ++i) in[i] = J::motion(DN::variable(q[i], i), DN(qd[i]), DN(qdd[i]));
-      const std::array<J, kNodeDofs> out = junction_map(in, e.junction_geometry);
-      for (int i = 0; i < kNodeDofs; ++i) {
-        q[i] = out[i].c0.v, qd[i] = out[i].rate().v, qdd[i] = out[i].acceleration().v;
-        for (int j = 0; j < kNodeDofs; ++j) L[i][j] = out[i].c0.d[j];
-      }
-    }
-    const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
-    std::array<T, kElementDofs> r;
-    r.fill(T(0.0));
-    Vec3<T> F{T(0.0), T(0.0), T(0.0)}, Mo{T(0.0), T(0.0), T(0.0)};  // element components
-    auto locals = [](const ShapeMatrix& N, const std::array<T, kElementDofs>& x) {
-      Locals<T> k;
-      for (int i = 0; i < kLocals; ++i) {
-        T s(0.0);
-        for (int j = 0; j < kElementDofs; ++j)
-          if (N(i, j) != 0.0) s += N(i, j) * x[j];
-        k[i] = s;
-      }
-      return k;
-    };
-    auto scatter = [&](const ShapeMatrix& N, const Locals<T>& f, double w) {
-      for (int j = 0; j < kElementDofs; ++j)
-        for (int i = 0; i < kLocals; ++i)
-          if (N(i, j) != 0.0) r[j] += (w * N(i, j)) * f[i];
-    };
-    for (size_t g = 0; g < e.points.size(); ++g) {
-      const ShapeMatrix& N = e.shapes[g];
-      const Locals<T> k = locals(N, q), kd = locals(N, qd), kdd = locals(N, qdd);
-      PointData p = e.points[g];
-      p.omega = om;
-      for (double& f : p.force) f *= load;
-      const double w = e.weights[g];
-      scatter(N, point_forces(k, kd, kdd, p), w);
-      // force summation: d'Alembert loads, the applied distributed force, the airloads
-      const SectionMotion<T> m = section_motion(k, kd, kdd, p);
-      auto [Fi, Mi] = section_inertia_loads(m, p.section);
-      const Vec3<T> Fp{T(p.force[0]), T(p.force[1]), T(p.force[2])};
-      const Vec3<T> arm = cross_t(m.pos[0], Fp);
-      for (int c = 0; c < 3; ++c) Fi[c] += Fp[c], Mi[c] += arm[c];
-      if (air.aero) {
-        const PointAirloads<T> a = point_airloads(k, kd, kdd, p, e.air_at(p, air), *air.aero);
-        scatter(N, aero_generalized_forces(a, k, p), w);
-        const Vec3<T> am = cross_t(m.pos[0], a.force);
-        for (int c = 0; c < 3; ++c) Fi[c] += a.force[c], Mi[c] += am[c] + a.moment[c];
-      }
-      for (int c = 0; c < 3; ++c) F[c] += w * Fi[c], Mo[c] += w * Mi[c];
-    }
-    if (e.tip_loaded) {
-      const Locals<T> k = locals(e.tip_shape, q);
-      const Vec3<double> Ft{e.tip_force[0] * load, e.tip_force[1] * load, e.tip_force[2] * load};
-      const Vec3<double> Mt{e.tip_moment[0] * load, e.tip_moment[1] * load, e.tip_moment[2] * load};
-      scatter(e.tip_shape, point_load_forces(k, e.tip_point, Ft, Mt), 1.0);
-      const Vec3<T> pos{k[kLu] + (e.tip_point.origin[0] + e.tip_point.x), k[kLv] + e.tip_point.origin[1],
-                        k[kLw] + e.tip_point.origin[2]};
-      const Vec3<T> Fv{T(Ft[0]), T(Ft[1]), T(Ft[2])};
-      const Vec3<T> arm = cross_t(pos, Fv);
-      for (int c = 0; c < 3; ++c) F[c] += Fv[c], Mo[c] += arm[c] + Mt[c];
-    }
-    if (e.junction) {
-      std::array<T, kNodeDofs> head;
-      for (int j = 0; j < kNodeDofs; ++j) {
-        T s(0.0);
-        for (int i = 0; i < kNodeDofs; ++i) s += L[i][j] * r[i];
-        head[j] = s;
-      }
-      for (int j = 0; j < kNodeDofs; ++j) r[j] = head[j];
-    }
+    std::array<T, 6> re;
+    element_motion(e, mul(e.frame, scaled_omega(dofs_.omega_blade)), load_factor_, air, q, qd, qdd, r, re);
     for (int i = 0; i < kElementDofs; ++i) R[e.full[i]] += r[i];
-    const Vec3<T> Fr = rotate_back(e.from_rotating, F), Mr = rotate_back(e.from_rotating, Mo);
-    for (int c = 0; c < 3; ++c) root[c] += Fr[c], root[3 + c] += Mr[c];
+    for (int c = 0; c < 6; ++c) root[c] += re[c];
   }
 }
 
@@ -136,33 +143,57 @@ MotionEvaluation BladeModel::evaluate_motion(const Eigen::VectorXd& q, const Eig
   const int nd = int(std::max({dq.cols(), dqd.cols(), dqdd.cols()}));
   out.d_residual = Eigen::MatrixXd::Zero(n_free_, nd);
   out.d_root = Eigen::MatrixXd::Zero(6, nd);
-  for (int c0 = 0; c0 < nd; c0 += kChunk) {
-    const int nc = std::min(kChunk, nd - c0);
-    auto seed = [&](const Eigen::VectorXd& X, const Eigen::MatrixXd& D) {
-      std::vector<DualC> x(nf);
-      for (int i = 0; i < nf; ++i) x[i] = DualC(X(i));
-      if (D.cols() == 0) return x;
-      const Eigen::MatrixXd DF = [&] {
-        Eigen::MatrixXd m(nf, nc);
-        for (int j = 0; j < nc; ++j) m.col(j) = dofs_.expand(D.col(c0 + j));
-        return m;
-      }();
-      for (int i = 0; i < nf; ++i)
-        for (int j = 0; j < nc; ++j) x[i].d[j] = DF(i, j);
-      return x;
-    };
-    std::vector<DualC> R;
-    std::array<DualC, 6> root;
-    evaluate_full(seed(Q, dq), seed(Qd, dqd), seed(Qdd, dqdd), R, root);
-    for (int j = 0; j < nc; ++j) {
-      Eigen::VectorXd col(nf);
-      for (int i = 0; i < nf; ++i) col(i) = R[i].d[j];
-      out.d_residual.col(c0 + j) = dofs_.reduce(col);
-      for (int r6 = 0; r6 < 6; ++r6) out.d_root(r6, c0 + j) = root[r6].d[j];
-      for (const RootSpring& sp : dofs_.springs)
-        out.d_residual(sp.dof, c0 + j) += sp.stiffness * (dq.cols() ? dq(sp.dof, c0 + j) : 0.0) +
-                                           sp.damping * (dqd.cols() ? dqd(sp.dof, c0 + j) : 0.0);
+  if (nd == 0) return out;
+  // The directions on the full dofs. Element by element, only the directions that do not vanish
+  // on its local dofs are seeded (a unit axial-dof direction touches one or two elements): the
+  // others' derivatives of that element are exactly zero. Every direction's derivative is the
+  // same arithmetic as seeding all elements with it (forward AD: the directions do not mix).
+  auto expanded = [&](const Eigen::MatrixXd& D) {
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(nf, nd);
+    for (int j = 0; j < int(D.cols()); ++j) F.col(j) = dofs_.expand(D.col(j));
+    return F;
+  };
+  const Eigen::MatrixXd Dq = expanded(dq), Dqd = expanded(dqd), Dqdd = expanded(dqdd);
+  Eigen::MatrixXd Rd = Eigen::MatrixXd::Zero(nf, nd);
+  const AirContext air = air_context(true);
+  std::vector<int> dirs;
+  dirs.reserve(nd);
+  for (const Element& e : elements_) {
+    dirs.clear();
+    for (int j = 0; j < nd; ++j)
+      for (int i = 0; i < kElementDofs; ++i) {
+        const int k = e.full[i];
+        if (Dq(k, j) != 0.0 || Dqd(k, j) != 0.0 || Dqdd(k, j) != 0.0) {
+          dirs.push_back(j);
+          break;
+        }
+      }
+    const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
+    for (int c0 = 0; c0 < int(dirs.size()); c0 += kChunk) {
+      const int nc = std::min(kChunk, int(dirs.size()) - c0);
+      std::array<DualC, kElementDofs> x, xd, xdd, r;
+      for (int i = 0; i < kElementDofs; ++i) {
+        const int k = e.full[i];
+        x[i] = DualC(Q(k)), xd[i] = DualC(Qd(k)), xdd[i] = DualC(Qdd(k));
+        for (int c = 0; c < nc; ++c) {
+          const int j = dirs[c0 + c];
+          x[i].d[c] = Dq(k, j), xd[i].d[c] = Dqd(k, j), xdd[i].d[c] = Dqdd(k, j);
+        }
+      }
+      std::array<DualC, 6> re;
+      element_motion(e, om, load_factor_, air, x, xd, xdd, r, re);
+      for (int c = 0; c < nc; ++c) {
+        const int j = dirs[c0 + c];
+        for (int i = 0; i < kElementDofs; ++i) Rd(e.full[i], j) += r[i].d[c];
+        for (int r6 = 0; r6 < 6; ++r6) out.d_root(r6, j) += re[r6].d[c];
+      }
     }
+  }
+  for (int j = 0; j < nd; ++j) {
+    out.d_residual.col(j) = dofs_.reduce(Eigen::VectorXd(Rd.col(j)));
+    for (const RootSpring& sp : dofs_.springs)
+      out.d_residual(sp.dof, j) += sp.stiffness * (dq.cols() ? dq(sp.dof, j) : 0.0) +
+                                   sp.damping * (dqd.cols() ? dqd(sp.dof, j) : 0.0);
   }
   return out;
 }

@@ -1,0 +1,203 @@
+// Timing of forward flight (issue 5) on the shipped two-cell composite blade
+// (examples/composite_blade_two_cell.yaml) cut to 10 straight elements + 1 tip element, with the
+// aero of examples/forward_flight/soft_inplane_baseline.yaml (solidity 0.07: chord 0.27 m, Lock
+// number 5.5, a = 2 pi, C_d0 = 0.01) and a propulsive flight block set here (mu = 0.3,
+// C_W = 0.005, f / (pi R^2) = 0.01, c.g. at the hub), 8 rotating modes, 6 harmonics:
+//  - trim/threads:T: rota trim's whole solution (rigid start, hover reference and modes, coupled
+//    Newton on harmonics + trim variables, hub loads, tip response), the 8 modes + every axial
+//    dof as coordinates (the default basis); T = 1 the one-core target, T = 2 the azimuths of the
+//    balance on two threads;
+//  - floquet/threads:T: the Floquet exponents about that trimmed response, 24 coefficient samples
+//    (the CLI's default), automatic RK4 steps;
+//  - hb_vs_time_marching: the response at fixed (trimmed) controls on one basis, 8 modes without
+//    the axial dofs (an explicit RK4 march cannot resolve their hundreds per rev: axial_dofs =
+//    false for both methods), by the harmonic balance (6 harmonics, Newton from zero response,
+//    the inflow from momentum) and by time marching from rest (RK4 at the automatic steps, the
+//    periodicity tolerance tightened by decades until its 4/rev hub loads are as accurate as the
+//    balance's); the reference is a 12-harmonic balance. Counters: each method's 4/rev error
+//    (relative to the 4/rev amplitude), revolutions, times and their ratio.
+// Targets (issue 5, one core): trim under 0.5 s, Floquet under 0.3 s, the balance 20 x faster
+// than marching at the same 4/rev accuracy.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "rota/analysis/floquet.hpp"
+#include "rota/analysis/forward_flight.hpp"
+#include "rota/analysis/time_marching.hpp"
+#include "rota/io/aero_case.hpp"
+#include "rota/io/blade_case.hpp"
+
+namespace {
+
+using namespace rota;
+
+const beam::StructuralCase& composite_case() {
+  static const beam::StructuralCase c = [] {
+    const io::Case file = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml");
+    io::BladeSpec spec = io::required_blade(file);
+    spec.blade.elements = 10;
+    beam::StructuralCase s = io::structural_case(file, spec);
+    io::AeroSpec a;
+    a.aero.enabled = true;
+    a.aero.airfoil.lift_slope = 2.0 * M_PI;
+    a.aero.airfoil.drag_coefficient = 0.01;
+    a.solidity = 0.07;
+    a.lock_number = 5.5;
+    io::enable_aero(s, a);
+    return s;
+  }();
+  return c;
+}
+
+rotor::FlightCondition propulsive() {
+  rotor::FlightCondition fc;
+  fc.advance_ratio = 0.3;
+  fc.trim = rotor::TrimKind::propulsive;
+  fc.helicopter.weight_coefficient = 0.005;
+  fc.helicopter.flat_plate_area_ratio = 0.01;
+  return fc;
+}
+
+analysis::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6, int threads = 1) {
+  analysis::ForwardFlightOptions o;
+  o.basis.modes = 8;
+  o.basis.axial_dofs = axial_dofs;
+  o.harmonics = harmonics;
+  o.threads = threads;
+  return o;
+}
+
+const analysis::ForwardFlightResult& trimmed(bool axial_dofs) {
+  static const analysis::ForwardFlightResult r[2] = {
+      analysis::solve_forward_flight(composite_case(), propulsive(), options(false)),
+      analysis::solve_forward_flight(composite_case(), propulsive(), options(true))};
+  return r[axial_dofs ? 1 : 0];
+}
+
+void BM_trim(benchmark::State& state) {
+  analysis::ForwardFlightResult r;
+  const analysis::ForwardFlightOptions o = options(true, 6, int(state.range(0)));
+  for (auto _ : state) {
+    r = analysis::solve_forward_flight(composite_case(), propulsive(), o);
+    benchmark::DoNotOptimize(r.hub.mean(2));
+  }
+  state.counters["iterations"] = r.iterations;
+  state.counters["coordinates"] = r.blade->modes();
+  state.counters["ct_over_sigma"] = r.ct_over_sigma;
+  state.counters["hub_4p_Fz"] = r.hub.harmonic(4).amplitude()(2);
+}
+
+void BM_floquet(benchmark::State& state) {
+  const analysis::ForwardFlightResult& t = trimmed(true);
+  rotor::ModalBlade blade = *t.blade;
+  analysis::FloquetOptions o;
+  o.coefficient_samples = 24;
+  o.threads = int(state.range(0));
+  analysis::FloquetResult r;
+  for (auto _ : state) {
+    r = analysis::floquet_stability(blade, t.controls, t.condition.advance_ratio, t.response, o);
+    benchmark::DoNotOptimize(r.exponents.front().s);
+  }
+  state.counters["steps"] = r.steps_per_rev;
+  state.counters["evaluations"] = r.evaluations;
+  state.counters["least_damped_re"] = r.exponents.front().s.real();
+}
+
+// The 4/rev hub loads (cos and sin of the six components) and their error against a reference,
+// relative to the reference's 4/rev amplitude (2-norm over all twelve numbers).
+Eigen::Matrix<double, 12, 1> four_per_rev(const rotor::HubLoads& h) {
+  Eigen::Matrix<double, 12, 1> v;
+  v << h.harmonic(4).cosine, h.harmonic(4).sine;
+  return v;
+}
+double relative_error(const rotor::HubLoads& h, const Eigen::Matrix<double, 12, 1>& ref) {
+  // forces and moments on one scale: the moments over R
+  const double R = composite_case().rotor.radius;
+  Eigen::Matrix<double, 12, 1> w = Eigen::Matrix<double, 12, 1>::Ones();
+  w.segment<3>(3).setConstant(1.0 / R), w.segment<3>(9).setConstant(1.0 / R);
+  return (four_per_rev(h) - ref).cwiseProduct(w).norm() / ref.cwiseProduct(w).norm();
+}
+
+struct BalanceRun {
+  rotor::HubLoads hub;
+  rotor::Controls controls;
+  int iterations = 0;
+};
+
+// The balance at the controls of the trim (only the inflow, from momentum, as trim variable).
+BalanceRun balance(rotor::ModalBlade& blade, int harmonics, double tolerance = 1e-9) {
+  const analysis::ForwardFlightResult& t = trimmed(false);
+  rotor::FlightCondition fc = t.condition;
+  fc.trim = rotor::TrimKind::controls;
+  fc.given = t.controls;
+  fc.shaft_angle = t.controls.shaft_angle;
+  analysis::ForwardFlightOptions o = options(false, harmonics);
+  o.tolerance = tolerance;
+  const int nb = composite_case().rotor.blades;
+  const analysis::HarmonicBalance hb(blade.modes(), harmonics, analysis::default_azimuths(harmonics, nb), nb);
+  Eigen::VectorXd Y = Eigen::VectorXd::Zero(hb.size());
+  BalanceRun r;
+  r.controls = t.controls;
+  const analysis::CoupledSolution s = analysis::solve_coupled(blade, fc, hb, Y, r.controls, o);
+  r.hub = rotor::hub_loads(s.last.root, nb, 8);
+  r.iterations = s.iterations;
+  return r;
+}
+
+double seconds(std::chrono::steady_clock::time_point a) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+void BM_hb_vs_time_marching(benchmark::State& state) {
+  const analysis::ForwardFlightResult& t = trimmed(false);
+  rotor::ModalBlade blade = *t.blade;
+  const BalanceRun ref = balance(blade, 12, 1e-11);
+  const Eigen::Matrix<double, 12, 1> r4 = four_per_rev(ref.hub);
+  double t_hb = 0.0, t_tm = 0.0, e_hb = 0.0, e_tm = 0.0, tol_tm = 0.0;
+  int revolutions = 0, hb_iterations = 0;
+  for (auto _ : state) {
+    auto a = std::chrono::steady_clock::now();
+    const BalanceRun b = balance(blade, 6);
+    t_hb = seconds(a);
+    e_hb = relative_error(b.hub, r4);
+    hb_iterations = b.iterations;
+    // marching at the balance's controls (its momentum inflow), from rest, until a revolution
+    // repeats the last to the tolerance; tolerances by decades until as accurate as the balance
+    a = std::chrono::steady_clock::now();
+    for (double tol = 1e-3; tol >= 1e-11; tol *= 0.1) {
+      analysis::TimeMarchingOptions to;
+      to.harmonics = 6;
+      to.load_samples = analysis::default_azimuths(6, composite_case().rotor.blades);
+      to.tolerance = tol;
+      to.max_revolutions = 2000;
+      const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
+          blade, b.controls, t.condition.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
+      e_tm = relative_error(rotor::hub_loads(tm.root, composite_case().rotor.blades, 8), r4);
+      revolutions = tm.revolutions, tol_tm = tol;
+      if (e_tm <= e_hb) break;
+    }
+    t_tm = seconds(a);
+    state.SetIterationTime(t_hb + t_tm);
+  }
+  state.counters["hb_s"] = t_hb;
+  state.counters["hb_iterations"] = hb_iterations;
+  state.counters["hb_4p_error"] = e_hb;
+  state.counters["tm_s"] = t_tm;
+  state.counters["tm_revolutions"] = revolutions;
+  state.counters["tm_tolerance"] = tol_tm;
+  state.counters["tm_4p_error"] = e_tm;
+  state.counters["tm_over_hb"] = t_tm / t_hb;
+  std::printf("hb vs time marching (8 modes, axial_dofs = false): hb %.4f s (4/rev error %.2e), time marching %.3f s "
+              "(%d revolutions, tolerance %.0e, 4/rev error %.2e): ratio %.1f\n",
+              t_hb, e_hb, t_tm, revolutions, tol_tm, e_tm, t_tm / t_hb);
+}
+
+}  // namespace
+
+BENCHMARK(BM_trim)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_floquet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_hb_vs_time_marching)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -17,12 +17,22 @@ Eigen::VectorXd DofMap::reduce(const Eigen::VectorXd& r) const {
 }
 
 Eigen::MatrixXd DofMap::reduce(const Eigen::MatrixXd& K) const {
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(free_count, full_count);
-  for (int i = 0; i < full_count; ++i)
-    for (const auto& [a, c] : to_free[i]) rows.row(a) += c * K.row(i);
+  // One pass over the columns of K (contiguous), skipping its zeros (the finite-element matrices
+  // are banded): R(a, b) += c_i c_j K(i, j) for each (a, c_i) of row i and (b, c_j) of column j.
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(free_count, free_count);
-  for (int j = 0; j < full_count; ++j)
-    for (const auto& [b, c] : to_free[j]) R.col(b) += c * rows.col(j);
+  for (int j = 0; j < full_count; ++j) {
+    const auto& cols = to_free[j];
+    if (cols.empty()) continue;
+    const double* Kj = K.col(j).data();
+    for (int i = 0; i < full_count; ++i) {
+      const double v = Kj[i];
+      if (v == 0.0) continue;
+      for (const auto& [a, ci] : to_free[i]) {
+        const double cv = ci * v;
+        for (const auto& [b, cj] : cols) R(a, b) += cj * cv;
+      }
+    }
+  }
   return R;
 }
 

@@ -1,6 +1,7 @@
 #include "rota/beam/blade_element.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "rota/beam/point_tangents.hpp"
 
@@ -24,6 +25,51 @@ PointData with_load(PointData p, const Vec3<double>& omega, double load) {
 }
 
 Vec3<double> scaled(const Vec3<double>& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
+
+// The nonzeros of the shape matrix N, column by column: each local dof enters at most 3 local
+// variables (a field's value and derivatives), the same at every point of every element.
+struct ShapePattern {
+  std::array<std::array<int, 3>, kElementDofs> rows{};
+  std::array<int, kElementDofs> count{};
+};
+
+const ShapePattern& shape_pattern() {
+  static const ShapePattern pattern = [] {
+    ShapePattern s;
+    // the union of the patterns at a few generic points (every entry shape_matrix sets)
+    for (double xi : {0.1127, 0.5, 0.8873})
+      for (double l : {0.37, 2.9}) {
+        const ShapeMatrix N = shape_matrix(xi, l);
+        for (int j = 0; j < kElementDofs; ++j)
+          for (int i = 0; i < kLocals; ++i) {
+            if (N(i, j) == 0.0) continue;
+            bool known = false;
+            for (int e = 0; e < s.count[j]; ++e) known = known || s.rows[j][e] == i;
+            if (known) continue;
+            if (s.count[j] == 3) throw std::logic_error("shape matrix: more than 3 nonzeros in a column");
+            s.rows[j][s.count[j]++] = i;
+          }
+      }
+    return s;
+  }();
+  return pattern;
+}
+
+// AT += w (N^T A N)^T for a point matrix A, with the sparsity of N.
+void project_transposed(const ShapePattern& pat, const ShapeMatrix& N, double w, const LocalMat& A, ElementMatrix& AT) {
+  Eigen::Matrix<double, kLocals, kElementDofs> AN;
+  for (int j = 0; j < kElementDofs; ++j) {
+    if (pat.count[j] == 0) {
+      AN.col(j).setZero();
+      continue;
+    }
+    AN.col(j) = (w * N(pat.rows[j][0], j)) * A.col(pat.rows[j][0]);
+    for (int e = 1; e < pat.count[j]; ++e) AN.col(j) += (w * N(pat.rows[j][e], j)) * A.col(pat.rows[j][e]);
+  }
+  const Eigen::Matrix<double, kElementDofs, kLocals> ANt = AN.transpose();
+  for (int i = 0; i < kElementDofs; ++i)
+    for (int e = 0; e < pat.count[i]; ++e) AT.col(i) += N(pat.rows[i][e], i) * ANt.col(pat.rows[i][e]);
+}
 
 }  // namespace
 
@@ -53,6 +99,13 @@ ElementVector BladeModel::Element::residual(const ElementVector& q, const Elemen
 ElementTangents BladeModel::Element::tangents(const ElementVector& q, const Vec3<double>& omega, double load,
                                               bool need_damping_and_mass, const AirContext& air) const {
   ElementTangents t;
+  // N^T K N with the sparsity of N (at most 3 nonzeros a column): A = K N column by column from
+  // the columns of K, then the transposed product (N^T K N)^T = (K N)^T N column by column from
+  // the rows of K N (contiguous in the transposed copy); the transposes are accumulated over the
+  // Gauss points and turned back once.
+  const ShapePattern& pat = shape_pattern();
+  ElementMatrix KT = ElementMatrix::Zero(), CT, MT;
+  if (need_damping_and_mass) CT.setZero(), MT.setZero();
   for (size_t g = 0; g < points.size(); ++g) {
     const ShapeMatrix& N = shapes[g];
     const Locals<double> k = to_locals(N * q);
@@ -68,14 +121,25 @@ ElementTangents BladeModel::Element::tangents(const ElementVector& q, const Vec3
       }
     }
     const double w = weights[g];
-    t.r.noalias() += w * N.transpose() * pt.f;
-    const Eigen::Matrix<double, kLocals, kElementDofs> KN = pt.K * N;
-    t.K.noalias() += w * N.transpose() * KN;
+    for (int j = 0; j < kElementDofs; ++j) {
+      double s = 0.0;
+      for (int e = 0; e < pat.count[j]; ++e) s += N(pat.rows[j][e], j) * pt.f(pat.rows[j][e]);
+      t.r(j) += w * s;
+    }
+    project_transposed(pat, N, w, pt.K, KT);
     if (!need_damping_and_mass) continue;
-    t.C.noalias() += w * N.transpose() * (pt.C * N);
-    t.M.noalias() += w * N.transpose() * (pt.M * N);
+    project_transposed(pat, N, w, pt.C, CT);
+    project_transposed(pat, N, w, pt.M, MT);
   }
-  if (tip_loaded) {
+  t.K = KT.transpose();
+  if (need_damping_and_mass) {
+    t.C = CT.transpose();
+    t.M = MT.transpose();
+  }
+  // the tip load (a follower or fixed load at the outboard node): nothing to add when it is zero
+  const bool tip_load = tip_force[0] != 0.0 || tip_force[1] != 0.0 || tip_force[2] != 0.0 || tip_moment[0] != 0.0 ||
+                        tip_moment[1] != 0.0 || tip_moment[2] != 0.0;
+  if (tip_loaded && tip_load) {
     const LocalVec kv = tip_shape * q;
     Locals<Dual17> k;
     for (int i = 0; i < kLocals; ++i) k[i] = Dual17::variable(kv(i), i);
@@ -106,6 +170,35 @@ AirAtPoint BladeModel::Element::air_at(const PointData& p, const AirContext& c) 
   a.rate = mul(from_rotating, vd);
   a.reverse_region = rr + mu * sp < 0.0;
   return a;
+}
+
+ElementVector BladeModel::Element::static_residual(const ElementVector& q, const Vec3<double>& omega, double load,
+                                                   const AirContext& air) const {
+  const ShapePattern& pat = shape_pattern();
+  ElementVector r = ElementVector::Zero();
+  Locals<double> rest;
+  rest.fill(0.0);
+  for (size_t g = 0; g < points.size(); ++g) {
+    const ShapeMatrix& N = shapes[g];
+    const Locals<double> k = to_locals(N * q);
+    const PointData p = with_load(points[g], omega, load);
+    LocalVec f = point_forces_at_rest(k, p);
+    if (air.aero) f += Eigen::Map<const LocalVec>(aero_point_forces(k, rest, rest, p, air_at(p, air), *air.aero).data());
+    const double w = weights[g];
+    for (int j = 0; j < kElementDofs; ++j) {
+      double s = 0.0;
+      for (int e = 0; e < pat.count[j]; ++e) s += N(pat.rows[j][e], j) * f(pat.rows[j][e]);
+      r(j) += w * s;
+    }
+  }
+  const bool tip_load = tip_force[0] != 0.0 || tip_force[1] != 0.0 || tip_force[2] != 0.0 || tip_moment[0] != 0.0 ||
+                        tip_moment[1] != 0.0 || tip_moment[2] != 0.0;
+  if (tip_loaded && tip_load) {
+    const Locals<double> f = point_load_forces(to_locals(tip_shape * q), tip_point, scaled(tip_force, load),
+                                               scaled(tip_moment, load));
+    r.noalias() += tip_shape.transpose() * Eigen::Map<const LocalVec>(f.data());
+  }
+  return r;
 }
 
 }  // namespace rota::beam

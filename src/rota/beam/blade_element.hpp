@@ -55,6 +55,9 @@ struct BladeModel::Element {
                            bool need_damping_and_mass, const AirContext& air = {}) const;
   // The air at Gauss point g (or at the tip point when g < 0).
   AirAtPoint air_at(const PointData& p, const AirContext& air) const;
+  // residual(q, 0, 0, omega, load, air) to round-off, by the fast point forces at rest.
+  ElementVector static_residual(const ElementVector& q, const Vec3<double>& omega, double load,
+                                const AirContext& air = {}) const;
 };
 
 }  // namespace rota::beam

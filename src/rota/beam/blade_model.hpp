@@ -89,6 +89,11 @@ class BladeModel {
   std::vector<Element> elements_;
   std::vector<Field> dof_field_;
   DofMap dofs_;
+
+ public:
+  // residual(q) (q_dot = q_ddot = 0) to round-off, about twice as fast (the point forces at rest
+  // by the chain rule, point_tangents.hpp): for the static and hover Newton iterations.
+  Eigen::VectorXd static_residual(const Eigen::VectorXd& q) const;
 };
 
 }  // namespace rota::beam

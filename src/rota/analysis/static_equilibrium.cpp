@@ -49,7 +49,7 @@ struct AxialBlock {
   // untouched and stays a descent direction); returns the residual at the corrected q.
   Eigen::VectorXd correct(const beam::BladeModel& model, Eigen::VectorXd& q, int sweeps,
                           const Eigen::VectorXd& target) const {
-    Eigen::VectorXd R = model.residual(q);
+    Eigen::VectorXd R = model.static_residual(q);
     if (!ok) return R;
     for (int k = 0; k < sweeps; ++k) {
       Eigen::VectorXd Ra(dofs.size());
@@ -57,7 +57,7 @@ struct AxialBlock {
       const Eigen::VectorXd d = ldlt.solve(-Ra);
       if (!d.allFinite()) break;
       for (size_t a = 0; a < dofs.size(); ++a) q(dofs[a]) += d(a);
-      R = model.residual(q);
+      R = model.static_residual(q);
     }
     return R;
   }
@@ -75,7 +75,7 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
                    const StaticOptions& o, std::vector<double>& history, BandedLU& lu,
                    const Eigen::VectorXd* start_R, const Eigen::MatrixXd* start_K, Eigen::VectorXd& R) {
   StepOutcome out;
-  R = start_R ? *start_R : model.residual(q);
+  R = start_R ? *start_R : model.static_residual(q);
   double norm = R.norm();
 
   AxialBlock axial(model);
@@ -142,7 +142,7 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
   model.set_load_factor(1.0);
   // force scale: the full load on the undeformed blade, and the elastic forces of a unit-size
   // deflection so that an unloaded blade still has a meaningful tolerance
-  const Eigen::VectorXd R0 = model.residual(q);
+  const Eigen::VectorXd R0 = model.static_residual(q);
   const double load_norm = R0.norm();
   const Eigen::MatrixXd K0 = model.stiffness(q);
   const double force_scale = std::max(load_norm, 1e-12 * K0.diagonal().cwiseAbs().maxCoeff());

@@ -111,6 +111,44 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
   return b;
 }
 
+// The kinetic-energy participation of mode_labels.hpp, x_f^H M x_f of each field f, from the
+// nonzeros of M that couple two dofs of the same field (the others never enter it).
+class FieldMass {
+ public:
+  FieldMass(const beam::BladeModel& model, const Eigen::MatrixXd& M) {
+    const auto& fields = model.dof_fields();
+    for (int j = 0; j < int(M.cols()); ++j) {
+      const int f = slot(fields[j]);
+      if (f < 0) continue;
+      for (int i = 0; i < int(M.rows()); ++i)
+        if (M(i, j) != 0.0 && fields[i] == fields[j]) entries_[f].push_back({i, j, M(i, j)});
+    }
+  }
+  Participation participation(const Eigen::VectorXcd& x) const {
+    double e[4];
+    for (int f = 0; f < 4; ++f) {
+      std::complex<double> sum = 0.0;
+      for (const Entry& m : entries_[f]) sum += std::conj(x(m.i)) * (m.v * x(m.j));
+      e[f] = std::abs(sum);
+    }
+    return normalized({e[0], e[1], e[2], e[3]});
+  }
+
+ private:
+  struct Entry {
+    int i, j;
+    double v;
+  };
+  static int slot(beam::DofField f) {
+    return f == beam::DofField::flap      ? 0
+           : f == beam::DofField::lag     ? 1
+           : f == beam::DofField::torsion ? 2
+           : f == beam::DofField::axial   ? 3
+                                          : -1;
+  }
+  std::vector<Entry> entries_[4];
+};
+
 }  // namespace
 
 bool StabilityResult::stable() const {
@@ -128,18 +166,30 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
 
   StabilityResult out;
   Basis b;
+  Eigen::MatrixXd Kr, Mr, Cr;
   if (o.method == StabilityMethod::full) {
-    Eigen::MatrixXd Pd = Eigen::MatrixXd::Zero(c.d.size(), n);
-    for (std::size_t j = 0; j < c.d.size(); ++j) Pd(j, c.d[j]) = 1.0;
-    b.left = Pd;
-    b.right = c.T;
+    // Pd X T with the selection Pd and T = identity on d, S on s: X(d, d) + X(d, s) S
     out.method = "full";
+    if (c.identity()) {
+      Kr = t.K, Mr = t.M, Cr = t.C;
+    } else {
+      const Eigen::MatrixXd S = rows(c.T, c.s);
+      auto reduced = [&](const Eigen::MatrixXd& X) {
+        Eigen::MatrixXd Xdd(c.d.size(), c.d.size()), Xds(c.d.size(), c.s.size());
+        for (std::size_t a = 0; a < c.d.size(); ++a) {
+          for (std::size_t k = 0; k < c.d.size(); ++k) Xdd(a, k) = X(c.d[a], c.d[k]);
+          for (std::size_t k = 0; k < c.s.size(); ++k) Xds(a, k) = X(c.d[a], c.s[k]);
+        }
+        Xdd.noalias() += Xds * S;
+        return Xdd;
+      };
+      Kr = reduced(t.K), Mr = reduced(t.M), Cr = reduced(t.C);
+    }
   } else {
     b = modal_basis(model, model.tangents(q, false), c, o);
     out.method = "modal";
+    Kr = b.left * t.K * b.right, Mr = b.left * t.M * b.right, Cr = b.left * t.C * b.right;
   }
-  const Eigen::MatrixXd Kr = b.left * t.K * b.right, Mr = b.left * t.M * b.right;
-  Eigen::MatrixXd Cr = b.left * t.C * b.right;
   if (o.method == StabilityMethod::modal && o.structural_damping > 0)
     for (int i = 0; i < Cr.rows(); ++i) Cr(i, i) += 2.0 * o.structural_damping * b.omega(i) * Mr(i, i);
   const int nb = int(Kr.rows());
@@ -147,10 +197,12 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
 
   // first-order form in time scaled by Omega: eigenvalues come out per rev
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Mr);
+  Eigen::MatrixXd KC(nb, 2 * nb);
+  KC.leftCols(nb) = Kr / (Om * Om);
+  KC.rightCols(nb) = Cr / Om;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
   A.topRightCorner(nb, nb).setIdentity();
-  A.bottomLeftCorner(nb, nb) = -lu.solve(Kr) / (Om * Om);
-  A.bottomRightCorner(nb, nb) = -lu.solve(Cr) / Om;
+  A.bottomRows(nb) = -lu.solve(KC);
   if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
   NonsymmetricEigen es;
   try {
@@ -159,18 +211,42 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
     throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
   }
 
-  for (int i = 0; i < 2 * nb; ++i) {
-    const std::complex<double> s = es.values(i);
-    if (s.imag() < 0.0) continue;  // one of each pair
+  // the blade dofs of the kept eigenvectors (one of each pair: Im s >= 0), all at once
+  std::vector<int> kept;
+  for (int i = 0; i < 2 * nb; ++i)
+    if (es.values(i).imag() >= 0.0) kept.push_back(i);
+  Eigen::MatrixXd Vr(nb, kept.size()), Vi(nb, kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    Vr.col(k) = es.vectors.col(kept[k]).head(nb).real();
+    Vi.col(k) = es.vectors.col(kept[k]).head(nb).imag();
+  }
+  Eigen::MatrixXd Xr, Xi;
+  if (o.method == StabilityMethod::full) {
+    if (c.identity()) {
+      Xr = std::move(Vr), Xi = std::move(Vi);
+    } else {
+      Xr.resize(n, kept.size()), Xi.resize(n, kept.size());
+      const Eigen::MatrixXd S = rows(c.T, c.s);
+      const Eigen::MatrixXd Sr = S * Vr, Si = S * Vi;
+      for (std::size_t a = 0; a < c.d.size(); ++a) Xr.row(c.d[a]) = Vr.row(a), Xi.row(c.d[a]) = Vi.row(a);
+      for (std::size_t a = 0; a < c.s.size(); ++a) Xr.row(c.s[a]) = Sr.row(a), Xi.row(c.s[a]) = Si.row(a);
+    }
+  } else {
+    Xr = b.right * Vr, Xi = b.right * Vi;
+  }
+  const FieldMass fm(model, t.M);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const std::complex<double> s = es.values(kept[k]);
     Eigenvalue e;
     e.s = s;
     e.frequency_hz = s.imag() * Om / (2.0 * M_PI);
     e.damping_ratio = std::abs(s) > 0 ? -s.real() / std::abs(s) : 0.0;
-    Eigen::VectorXcd x = b.right.cast<std::complex<double>>() * es.vectors.col(i).head(nb);
-    Eigen::Index k;
-    x.cwiseAbs().maxCoeff(&k);
-    if (std::abs(x(k)) > 0) x /= x(k);  // largest dof real and 1
-    e.participation = participation(model, t.M, x);
+    Eigen::VectorXcd x(n);
+    for (int i = 0; i < n; ++i) x(i) = {Xr(i, k), Xi(i, k)};
+    Eigen::Index big;
+    x.cwiseAbs().maxCoeff(&big);
+    if (std::abs(x(big)) > 0) x /= x(big);  // largest dof real and 1
+    e.participation = fm.participation(x);
     e.shape = std::move(x);
     out.eigenvalues.push_back(std::move(e));
   }

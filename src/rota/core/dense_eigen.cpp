@@ -1,11 +1,9 @@
 #include "rota/core/dense_eigen.hpp"
 
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "rota/core/blas_lock.hpp"
 
 extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda, double* wr,
                        double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr, double* work,
@@ -24,7 +22,8 @@ NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors) {
   int info = 0, lwork = -1;
   double query = 0;
   {
-    const std::lock_guard<std::mutex> lock(blas_lock());
+    // no BLAS lock: LAPACK's dgeev keeps no state between calls (Debian builds it -frecursive) and
+    // the serial OpenBLAS under it allocates its buffers under its own lock (blas_lock.hpp)
     dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info);
     lwork = std::max(1, int(query));
     std::vector<double> work(lwork);

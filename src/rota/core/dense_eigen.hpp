@@ -1,7 +1,8 @@
 #pragma once
 // Eigenvalues and right eigenvectors of a real nonsymmetric matrix by LAPACK's dgeev (OpenBLAS):
-// four times faster than Eigen's EigenSolver at the sizes of a blade's first-order system
-// (300 x 300: 40 ms against 170 ms). Serialized by the BLAS lock (core/blas_lock.hpp).
+// about three times faster than Eigen's EigenSolver at the sizes of a blade's first-order system
+// (300 x 300: 27 ms against 77 ms). Safe to call from several threads at once: it does not take
+// the BLAS lock (core/blas_lock.hpp says why; tests/unit/test_dense_eigen_threads.cpp checks it).
 #include <Eigen/Dense>
 
 namespace rota {

@@ -1,0 +1,44 @@
+// The nonsymmetric eigensolver runs without the BLAS lock (core/blas_lock.hpp): concurrent calls
+// on several threads must give the serial results bit for bit (hover sweeps solve their points'
+// eigenproblems in parallel).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "rota/core/dense_eigen.hpp"
+
+namespace {
+
+bool same(const rota::NonsymmetricEigen& a, const rota::NonsymmetricEigen& b) {
+  return a.values.size() == b.values.size() && a.vectors.size() == b.vectors.size() &&
+         (a.values.array() == b.values.array()).all() && (a.vectors.array() == b.vectors.array()).all();
+}
+
+}  // namespace
+
+TEST(DenseEigenThreads, ConcurrentSolvesGiveTheSerialResult) {
+  std::mt19937 gen(7);
+  std::normal_distribution<double> d;
+  std::vector<Eigen::MatrixXd> A;
+  for (int n : {90, 160, 230}) {  // large enough for the blocked (dgemm) paths of dgehrd and dhseqr
+    Eigen::MatrixXd a(n, n);
+    for (int i = 0; i < n * n; ++i) a.data()[i] = d(gen);
+    A.push_back(a);
+  }
+  std::vector<rota::NonsymmetricEigen> ref;
+  for (const auto& a : A) ref.push_back(rota::nonsymmetric_eigen(a));
+  constexpr int kThreads = 3, kRuns = 6;
+  std::vector<int> wrong(kThreads, 0);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < kThreads; ++t)
+    pool.emplace_back([&, t] {
+      for (int r = 0; r < kRuns; ++r) {
+        const int k = (t + r) % int(A.size());
+        if (!same(rota::nonsymmetric_eigen(A[k]), ref[k])) ++wrong[t];
+      }
+    });
+  for (auto& p : pool) p.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(wrong[t], 0) << "thread " << t;
+}

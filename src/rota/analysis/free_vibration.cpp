@@ -8,10 +8,16 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <vector>
 
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/analysis/mode_labels.hpp"
 #include "rota/core/error.hpp"
+
+extern "C" void dsyevr_(const char* jobz, const char* range, const char* uplo, const int* n, double* a, const int* lda,
+                        const double* vl, const double* vu, const int* il, const int* iu, const double* abstol, int* m,
+                        double* w, double* z, const int* ldz, int* isuppz, double* work, const int* lwork, int* iwork,
+                        const int* liwork, int* info);
 
 namespace rota::analysis {
 namespace {
@@ -29,22 +35,56 @@ struct RealMode {
       "(the blade is statically unstable, e.g. divergence, or a hinge has no restoring moment)");
 }
 
-// Dense path: every mode of L^-1 M L^-T (small models, or when Lanczos does not converge).
+// The `keep` largest eigenpairs of the symmetric A (ascending), by LAPACK's dsyevr (tridiagonal
+// reduction, then bisection and inverse iteration for the wanted ones only): false when LAPACK
+// reports a failure.
+bool largest_eigenpairs(const Eigen::MatrixXd& A, int keep, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
+  const int n = int(A.rows());
+  Eigen::MatrixXd a = A;  // overwritten
+  const int il = std::max(1, n - keep + 1), iu = n;
+  int m = 0, info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+  const double vl = 0.0, vu = 0.0, abstol = 0.0;
+  double work_query = 0.0;
+  values.resize(n);
+  vectors.resize(n, iu - il + 1);
+  std::vector<int> isuppz(2 * std::size_t(n));
+  dsyevr_("V", "I", "L", &n, a.data(), &n, &vl, &vu, &il, &iu, &abstol, &m, values.data(), vectors.data(), &n,
+          isuppz.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
+  if (info != 0) return false;
+  lwork = std::max(1, int(work_query));
+  liwork = std::max(1, iwork_query);
+  std::vector<double> work(lwork);
+  std::vector<int> iwork(liwork);
+  dsyevr_("V", "I", "L", &n, a.data(), &n, &vl, &vu, &il, &iu, &abstol, &m, values.data(), vectors.data(), &n,
+          isuppz.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
+  if (info != 0 || m != iu - il + 1) return false;
+  values.conservativeResize(m);
+  return true;
+}
+
+// Dense path: the highest `keep` eigenpairs of L^-1 M L^-T, the lowest modes (small models, or
+// when Lanczos does not converge).
 std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::MatrixXd& Ms, double sigma, int keep) {
   Eigen::LLT<Eigen::MatrixXd> llt(Ks);
   if (llt.info() != Eigen::Success) not_positive_definite();
   Eigen::MatrixXd B = llt.matrixL().solve(Ms);
   B = llt.matrixL().solve(B.transpose()).eval();  // L^-1 M L^-T
   B = 0.5 * (B + B.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
-  const Eigen::VectorXd& lam = es.eigenvalues();  // ascending: the largest are the lowest modes
-  const double lmax = lam.maxCoeff();
+  Eigen::VectorXd lam;
+  Eigen::MatrixXd Z;
+  if (!largest_eigenpairs(B, keep, lam, Z)) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
+    lam = es.eigenvalues();
+    Z = es.eigenvectors();
+  }
+  // ascending: the largest are the lowest modes; the largest of all is the last of either set
+  const double lmax = lam.size() > 0 ? lam(lam.size() - 1) : 0.0;
   std::vector<RealMode> out;
   for (int i = int(lam.size()) - 1; i >= 0 && int(out.size()) < keep; --i) {
     if (lam(i) <= 1e-13 * lmax) break;  // massless dofs: infinite frequency
     RealMode m;
     m.omega = std::sqrt(std::max(1.0 / lam(i) - sigma, 0.0));
-    m.x = llt.matrixU().solve(es.eigenvectors().col(i));
+    m.x = llt.matrixU().solve(Z.col(i));
     out.push_back(std::move(m));
   }
   return out;

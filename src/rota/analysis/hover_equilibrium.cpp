@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rota/aero/inflow.hpp"
+#include "rota/analysis/banded_solver.hpp"
 #include "rota/beam/blade_mesh.hpp"
 #include "rota/core/error.hpp"
 
@@ -46,10 +47,38 @@ Equations evaluate(const beam::BladeModel& m, const Eigen::VectorXd& q, bool gra
   const double k = thrust_coefficient_per_force(m);
   const beam::AirloadResultant a = m.airload_resultant(q, gradient);
   Equations e;
-  e.R = m.residual(q);
+  e.R = m.static_residual(q);
   e.ct = k * a.force.z();
   if (gradient) e.dct = k * a.force_gradient.row(2);
   return e;
+}
+
+// Solves [K B; G D] x = rhs (K: n x n, the blade's banded tangent; B, G, D: the m extra unknowns'
+// columns and equations) by the banded LU of K and the m x m Schur complement D - G K^-1 B; the
+// dense LU of the whole when K is singular (the whole may not be) or the result is not finite.
+Eigen::VectorXd bordered_solve(BandedLU& lu, const Eigen::MatrixXd& K, const Eigen::MatrixXd& B,
+                               const Eigen::MatrixXd& G, const Eigen::MatrixXd& D, const Eigen::VectorXd& rhs) {
+  const int n = int(K.rows()), m = int(D.rows());
+  if (lu.compute(K)) {
+    const Eigen::VectorXd z = lu.solve(rhs.head(n));
+    Eigen::VectorXd x(n + m);
+    if (m == 0) {
+      x = z;
+    } else {
+      Eigen::MatrixXd Y(n, m);
+      for (int k = 0; k < m; ++k) Y.col(k) = lu.solve(B.col(k));
+      const Eigen::MatrixXd S = D - G * Y;
+      x.tail(m) = S.partialPivLu().solve(rhs.tail(m) - G * z);
+      x.head(n) = z - Y * x.tail(m);
+    }
+    if (x.allFinite()) return x;
+  }
+  Eigen::MatrixXd J(n + m, n + m);
+  J.topLeftCorner(n, n) = K;
+  J.topRightCorner(n, m) = B;
+  J.bottomLeftCorner(m, n) = G;
+  J.bottomRightCorner(m, m) = D;
+  return J.partialPivLu().solve(rhs);
 }
 
 }  // namespace
@@ -89,10 +118,11 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
   StaticResult first = solve_static(model, o.static_options);
   Eigen::VectorXd q = first.q;
   const int n = model.dofs(), m = u.extra();
-  const double force_scale = std::max(model.residual(Eigen::VectorXd::Zero(n)).norm(), 1e-300);
+  const double force_scale = std::max(model.static_residual(Eigen::VectorXd::Zero(n)).norm(), 1e-300);
   const double h_lam = 1e-6, h_theta = 1e-4;  // finite-difference steps of the two scalar unknowns
 
   std::vector<double> history = first.residual_history;
+  BandedLU lu(element_band_ordering(model));
   for (int it = 0;; ++it) {
     const Equations e = evaluate(model, q, true);
     const double g_lam = u.inflow ? 2.0 * lam * std::abs(lam) - e.ct : 0.0;
@@ -110,13 +140,14 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
           "momentum-inflow error {:.3e}, thrust error {:.3e}); try a smaller collective or thrust",
           it, rnorm, force_scale, g_lam, g_th));
 
-    // Jacobian: K and dC_T/dq exact (automatic differentiation); the inflow and collective
-    // columns by central differences (each a residual pair; the collective moves the frames)
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n + m, n + m);
-    J.topLeftCorner(n, n) = model.stiffness(q);
+    // Jacobian [K B; G D]: K and dC_T/dq (in G) exact (automatic differentiation); the inflow and
+    // collective columns (B, D) by central differences (each a residual pair; the collective
+    // moves the frames)
+    const Eigen::MatrixXd K = model.stiffness(q);
+    Eigen::MatrixXd B(n, m), G(m, n), D(m, m);
     Eigen::VectorXd rhs(n + m);
     rhs.head(n) = -e.R;
-    int row = n;
+    int row = 0;
     Eigen::VectorXd dR_lam, dR_th;
     double dct_lam = 0.0, dct_th = 0.0;
     if (u.inflow) {  // the inflow is a setting of the model: no rebuild
@@ -132,24 +163,24 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
       dR_th = (p.R - mm.R) / (2 * h_theta);
       dct_th = (p.ct - mm.ct) / (2 * h_theta);
     }
-    int col = n;
-    if (u.inflow) J.col(col++).head(n) = dR_lam;
-    if (u.collective) J.col(col++).head(n) = dR_th;
+    int col = 0;
+    if (u.inflow) B.col(col++) = dR_lam;
+    if (u.collective) B.col(col++) = dR_th;
     if (u.inflow) {  // 2 lambda |lambda| - C_T = 0
-      J.row(row).head(n) = -e.dct;
-      col = n;
-      J(row, col++) = 4.0 * std::abs(lam) - dct_lam;
-      if (u.collective) J(row, col) = -dct_th;
-      rhs(row++) = -g_lam;
+      G.row(row) = -e.dct;
+      col = 0;
+      D(row, col++) = 4.0 * std::abs(lam) - dct_lam;
+      if (u.collective) D(row, col) = -dct_th;
+      rhs(n + row++) = -g_lam;
     }
     if (u.collective) {  // C_T / sigma - target = 0
-      J.row(row).head(n) = e.dct / sigma;
-      col = n;
-      if (u.inflow) J(row, col++) = dct_lam / sigma;
-      J(row, col) = dct_th / sigma;
-      rhs(row++) = -g_th;
+      G.row(row) = e.dct / sigma;
+      col = 0;
+      if (u.inflow) D(row, col++) = dct_lam / sigma;
+      D(row, col) = dct_th / sigma;
+      rhs(n + row++) = -g_th;
     }
-    const Eigen::VectorXd dx = J.partialPivLu().solve(rhs);
+    const Eigen::VectorXd dx = bordered_solve(lu, K, B, G, D, rhs);
     // backtracking on a merit that weighs the residual by the load scale and C_T by 1e-3
     auto merit = [&](double r, double gl, double gt) {
       return std::pow(r / force_scale, 2) + std::pow(gl / 1e-3, 2) + std::pow(gt / 1e-2, 2);
@@ -186,7 +217,7 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
   out.equilibrium.tip = out.equilibrium.stations.back();
   out.equilibrium.iterations = first.iterations + out.coupled_iterations;
   out.equilibrium.load_steps = first.load_steps;
-  out.equilibrium.residual_norm = model.residual(q).norm();
+  out.equilibrium.residual_norm = model.static_residual(q).norm();
   out.equilibrium.residual_history = history;
   out.collective_deg = theta;
   out.inflow = lam;

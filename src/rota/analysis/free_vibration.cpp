@@ -14,10 +14,8 @@
 #include "rota/analysis/mode_labels.hpp"
 #include "rota/core/error.hpp"
 
-extern "C" void dsyevr_(const char* jobz, const char* range, const char* uplo, const int* n, double* a, const int* lda,
-                        const double* vl, const double* vu, const int* il, const int* iu, const double* abstol, int* m,
-                        double* w, double* z, const int* ldz, int* isuppz, double* work, const int* lwork, int* iwork,
-                        const int* liwork, int* info);
+extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* w,
+                        double* work, const int* lwork, int* iwork, const int* liwork, int* info);
 
 namespace rota::analysis {
 namespace {
@@ -35,35 +33,25 @@ struct RealMode {
       "(the blade is statically unstable, e.g. divergence, or a hinge has no restoring moment)");
 }
 
-// The `keep` largest eigenpairs of the symmetric A (ascending), by LAPACK's dsyevr (tridiagonal
-// reduction, then bisection and inverse iteration for the wanted ones only): false when LAPACK
-// reports a failure.
-bool largest_eigenpairs(const Eigen::MatrixXd& A, int keep, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
+// Every eigenpair of the symmetric A (ascending) by LAPACK's divide and conquer dsyevd (about twice
+// as fast as Eigen's QL at the blade's sizes): false when LAPACK reports a failure.
+bool symmetric_eigenpairs(const Eigen::MatrixXd& A, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
   const int n = int(A.rows());
-  Eigen::MatrixXd a = A;  // overwritten
-  const int il = std::max(1, n - keep + 1), iu = n;
-  int m = 0, info = 0, lwork = -1, liwork = -1, iwork_query = 0;
-  const double vl = 0.0, vu = 0.0, abstol = 0.0;
-  double work_query = 0.0;
+  vectors = A;  // overwritten by the eigenvectors
   values.resize(n);
-  vectors.resize(n, iu - il + 1);
-  std::vector<int> isuppz(2 * std::size_t(n));
-  dsyevr_("V", "I", "L", &n, a.data(), &n, &vl, &vu, &il, &iu, &abstol, &m, values.data(), vectors.data(), &n,
-          isuppz.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
+  int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+  double work_query = 0.0;
+  dsyevd_("V", "L", &n, vectors.data(), &n, values.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
   if (info != 0) return false;
   lwork = std::max(1, int(work_query));
   liwork = std::max(1, iwork_query);
   std::vector<double> work(lwork);
   std::vector<int> iwork(liwork);
-  dsyevr_("V", "I", "L", &n, a.data(), &n, &vl, &vu, &il, &iu, &abstol, &m, values.data(), vectors.data(), &n,
-          isuppz.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
-  if (info != 0 || m != iu - il + 1) return false;
-  values.conservativeResize(m);
-  return true;
+  dsyevd_("V", "L", &n, vectors.data(), &n, values.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
+  return info == 0;
 }
 
-// Dense path: the highest `keep` eigenpairs of L^-1 M L^-T, the lowest modes (small models, or
-// when Lanczos does not converge).
+// Dense path: every mode of L^-1 M L^-T (small models, or when Lanczos does not converge).
 std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::MatrixXd& Ms, double sigma, int keep) {
   Eigen::LLT<Eigen::MatrixXd> llt(Ks);
   if (llt.info() != Eigen::Success) not_positive_definite();
@@ -72,13 +60,12 @@ std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::Matrix
   B = 0.5 * (B + B.transpose());
   Eigen::VectorXd lam;
   Eigen::MatrixXd Z;
-  if (!largest_eigenpairs(B, keep, lam, Z)) {
+  if (!symmetric_eigenpairs(B, lam, Z)) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
     lam = es.eigenvalues();
     Z = es.eigenvectors();
   }
-  // ascending: the largest are the lowest modes; the largest of all is the last of either set
-  const double lmax = lam.size() > 0 ? lam(lam.size() - 1) : 0.0;
+  const double lmax = lam.maxCoeff();  // ascending: the largest are the lowest modes
   std::vector<RealMode> out;
   for (int i = int(lam.size()) - 1; i >= 0 && int(out.size()) < keep; --i) {
     if (lam(i) <= 1e-13 * lmax) break;  // massless dofs: infinite frequency

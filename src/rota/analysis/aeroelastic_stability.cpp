@@ -206,7 +206,7 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
   if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
   NonsymmetricEigen es;
   try {
-    es = nonsymmetric_eigen(A);
+    es = nonsymmetric_eigen(A, true, nb);  // the displacement half of each vector
   } catch (const std::runtime_error& e) {
     throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
   }
@@ -217,8 +217,8 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
     if (es.values(i).imag() >= 0.0) kept.push_back(i);
   Eigen::MatrixXd Vr(nb, kept.size()), Vi(nb, kept.size());
   for (std::size_t k = 0; k < kept.size(); ++k) {
-    Vr.col(k) = es.vectors.col(kept[k]).head(nb).real();
-    Vi.col(k) = es.vectors.col(kept[k]).head(nb).imag();
+    Vr.col(k) = es.vectors.col(kept[k]).real();
+    Vi.col(k) = es.vectors.col(kept[k]).imag();
   }
   Eigen::MatrixXd Xr, Xi;
   if (o.method == StabilityMethod::full) {

@@ -9,10 +9,11 @@ namespace rota {
 
 struct NonsymmetricEigen {
   Eigen::VectorXcd values;
-  Eigen::MatrixXcd vectors;  // column k belongs to values(k), unit 2-norm (empty when not asked)
+  Eigen::MatrixXcd vectors;  // column k belongs to values(k), unit 2-norm over all n components (empty when not asked), its first `rows` components
 };
 
 // Throws std::runtime_error when LAPACK reports a failure (the QR algorithm did not converge).
-NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors = true);
+// rows >= 0: only the first `rows` components of each eigenvector are returned.
+NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors = true, int rows = -1);
 
 }  // namespace rota

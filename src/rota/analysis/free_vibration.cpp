@@ -8,10 +8,12 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <stdexcept>
 #include <vector>
 
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/analysis/mode_labels.hpp"
+#include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
 extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* w,
@@ -287,17 +289,28 @@ std::vector<Mode> modes_from_tangents(const beam::BladeModel& model, const beam:
     A.topRightCorner(nb, nb).setIdentity();
     A.bottomLeftCorner(nb, nb) = -Minv * Kr;
     A.bottomRightCorner(nb, nb) = -Minv * Cr;
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-    const Eigen::MatrixXcd V = es.eigenvectors();  // assembled from the Schur form at each call
+    // LAPACK's dgeev (about three times faster than Eigen's EigenSolver here), the displacement
+    // half of the vectors; Eigen's when LAPACK reports a failure
+    Eigen::VectorXcd values;
+    Eigen::MatrixXcd V;
+    try {
+      NonsymmetricEigen es = nonsymmetric_eigen(A, true, nb);
+      values = std::move(es.values);
+      V = std::move(es.vectors);
+    } catch (const std::runtime_error&) {
+      Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+      values = es.eigenvalues();
+      V = es.eigenvectors().topRows(nb);
+    }
     struct Root {
       double omega;
       Eigen::VectorXcd z;
     };
     std::vector<Root> roots;
     for (int i = 0; i < 2 * nb; ++i) {
-      const std::complex<double> s = es.eigenvalues()(i);
+      const std::complex<double> s = values(i);
       if (s.imag() < 0 || (s.imag() == 0 && s.real() > 0)) continue;  // one of each pair
-      roots.push_back({std::abs(s), V.col(i).head(nb)});
+      roots.push_back({std::abs(s), V.col(i)});
     }
     std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.omega < b.omega; });
     for (int i = 0; i < int(roots.size()) && i < o.count; ++i) {

@@ -45,11 +45,15 @@ struct Equations {
 
 Equations evaluate(const beam::BladeModel& m, const Eigen::VectorXd& q, bool gradient) {
   const double k = thrust_coefficient_per_force(m);
-  const beam::AirloadResultant a = m.airload_resultant(q, gradient);
   Equations e;
   e.R = m.static_residual(q);
-  e.ct = k * a.force.z();
-  if (gradient) e.dct = k * a.force_gradient.row(2);
+  if (gradient) {
+    const beam::AirloadResultant a = m.airload_resultant(q, true);
+    e.ct = k * a.force.z();
+    e.dct = k * a.force_gradient.row(2);
+  } else {
+    e.ct = k * m.airload_force(q).z();  // the thrust alone, without the gradient's arithmetic
+  }
   return e;
 }
 

@@ -94,6 +94,8 @@ class BladeModel {
   // residual(q) (q_dot = q_ddot = 0) to round-off, about twice as fast (the point forces at rest
   // by the chain rule, point_tangents.hpp): for the static and hover Newton iterations.
   Eigen::VectorXd static_residual(const Eigen::VectorXd& q) const;
+  // airload_resultant(q).force to round-off, in plain arithmetic (no gradient carried along).
+  Eigen::Vector3d airload_force(const Eigen::VectorXd& q) const;
 };
 
 }  // namespace rota::beam

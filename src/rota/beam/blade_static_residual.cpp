@@ -34,4 +34,37 @@ Eigen::VectorXd BladeModel::static_residual(const Eigen::VectorXd& q) const {
   return R;
 }
 
+Eigen::Vector3d BladeModel::airload_force(const Eigen::VectorXd& q) const {
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  const AirContext air = air_context(true);
+  if (!air.aero) return out;
+  const Eigen::VectorXd Q = dofs_.expand(q);
+  Locals<double> rest;
+  rest.fill(0.0);
+  const Vec3<double> om0 = scaled_omega(dofs_.omega_blade);
+  for (const Element& e : elements_) {
+    ElementVector qe;
+    for (int i = 0; i < kElementDofs; ++i) qe(i) = Q(e.full[i]);
+    if (e.junction) {
+      std::array<double, kNodeDofs> in;
+      for (int i = 0; i < kNodeDofs; ++i) in[i] = qe(i);
+      const std::array<double, kNodeDofs> out_j = junction_map(in, e.junction_geometry);
+      for (int i = 0; i < kNodeDofs; ++i) qe(i) = out_j[i];
+    }
+    const Vec3<double> om = mul(e.frame, om0);
+    const Mat3<double> to_rot = transpose(e.from_rotating);
+    for (size_t g = 0; g < e.points.size(); ++g) {
+      PointData p = e.points[g];
+      p.omega = om;
+      const Eigen::Matrix<double, kLocals, 1> kv = e.shapes[g] * qe;
+      Locals<double> k;
+      for (int i = 0; i < kLocals; ++i) k[i] = kv(i);
+      const PointAirloads<double> r = point_airloads(k, rest, rest, p, e.air_at(p, air), *air.aero);
+      const Vec3<double> Fr = mul(to_rot, Vec3<double>{r.force[0], r.force[1], r.force[2]});
+      for (int c = 0; c < 3; ++c) out(c) += e.weights[g] * Fr[c];
+    }
+  }
+  return out;
+}
+
 }  // namespace rota::beam

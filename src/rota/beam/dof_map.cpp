@@ -1,8 +1,5 @@
 #include "rota/beam/dof_map.hpp"
 
-#include <cstdint>
-#include <cstring>
-
 namespace rota::beam {
 
 Eigen::VectorXd DofMap::expand(const Eigen::VectorXd& q) const {
@@ -19,48 +16,42 @@ Eigen::VectorXd DofMap::reduce(const Eigen::VectorXd& r) const {
   return R;
 }
 
-namespace {
-
-// some of x[0..3] is not zero (any bits but the sign's set)
-bool any_nonzero4(const double* x) {
-  std::uint64_t b[4];
-  std::memcpy(b, x, sizeof b);
-  return (((b[0] | b[1]) | (b[2] | b[3])) << 1) != 0;
-}
-
-}  // namespace
-
 Eigen::MatrixXd DofMap::reduce(const Eigen::MatrixXd& K) const {
-  // One pass over the columns of K (contiguous), skipping its zeros four at a time (the
-  // finite-element matrices are banded): R(a, b) += c_i c_j K(i, j) for each (a, c_i) of row i and
-  // (b, c_j) of column j. Most full dofs are one free dof with coefficient 1 (`single`), the
-  // others (-2) take the general path; -1: no free dof.
-  std::vector<int> single(full_count);
+  // One pass over the columns of K (contiguous): R(a, b) += c_i c_j K(i, j) for each (a, c_i) of
+  // row i and (b, c_j) of column j. Most full dofs are one free dof with coefficient 1, in runs
+  // of consecutive full dofs that are consecutive free dofs: those rows are added as whole
+  // segments (vectorized, zeros included: adding them changes nothing); the others (`general`)
+  // one by one, their zeros skipped.
+  struct Run {
+    int full, free, length;
+  };
+  std::vector<Run> runs;
+  std::vector<int> general;
   for (int i = 0; i < full_count; ++i) {
     const auto& t = to_free[i];
-    single[i] = t.empty() ? -1 : (t.size() == 1 && t[0].second == 1.0) ? t[0].first : -2;
+    if (t.size() == 1 && t[0].second == 1.0) {
+      const int a = t[0].first;
+      if (!runs.empty() && runs.back().full + runs.back().length == i && runs.back().free + runs.back().length == a)
+        ++runs.back().length;
+      else
+        runs.push_back({i, a, 1});
+    } else if (!t.empty()) {
+      general.push_back(i);
+    }
   }
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(free_count, free_count);
-  auto add_row = [&](int i, double v, int b, double cj) {
-    const int a = single[i];
-    if (a >= 0)
-      R(a, b) += cj * v;
-    else if (a == -2)
-      for (const auto& [r, ci] : to_free[i]) R(r, b) += cj * (ci * v);
-  };
   for (int j = 0; j < full_count; ++j) {
     const auto& cols = to_free[j];
     if (cols.empty()) continue;
-    const double* Kj = K.col(j).data();
+    const auto Kj = K.col(j);
     for (const auto& [b, cj] : cols) {
-      int i = 0;
-      for (; i + 4 <= full_count; i += 4) {
-        if (!any_nonzero4(Kj + i)) continue;
-        for (int k = i; k < i + 4; ++k)
-          if (Kj[k] != 0.0) add_row(k, Kj[k], b, cj);
+      auto Rb = R.col(b);
+      for (const Run& r : runs) Rb.segment(r.free, r.length) += cj * Kj.segment(r.full, r.length);
+      for (int i : general) {
+        const double v = Kj(i);
+        if (v == 0.0) continue;
+        for (const auto& [a, ci] : to_free[i]) Rb(a) += cj * (ci * v);
       }
-      for (; i < full_count; ++i)
-        if (Kj[i] != 0.0) add_row(i, Kj[i], b, cj);
     }
   }
   return R;

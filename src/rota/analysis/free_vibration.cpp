@@ -16,8 +16,9 @@
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
-extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* w,
-                        double* work, const int* lwork, int* iwork, const int* liwork, int* info);
+extern "C" void dsygvd_(const int* itype, const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
+                        double* b, const int* ldb, double* w, double* work, const int* lwork, int* iwork,
+                        const int* liwork, int* info);
 
 namespace rota::analysis {
 namespace {
@@ -35,37 +36,46 @@ struct RealMode {
       "(the blade is statically unstable, e.g. divergence, or a hinge has no restoring moment)");
 }
 
-// Every eigenpair of the symmetric A (ascending) by LAPACK's divide and conquer dsyevd (about twice
-// as fast as Eigen's QL at the blade's sizes): false when LAPACK reports a failure.
-bool symmetric_eigenpairs(const Eigen::MatrixXd& A, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
-  const int n = int(A.rows());
-  vectors = A;  // overwritten by the eigenvectors
+// Every eigenpair of M x = lambda Ks x (Ks positive definite) by LAPACK's dsygvd: the Cholesky
+// factor Ks = L L^T, the standard problem L^-1 M L^-T z = lambda z by divide and conquer, and
+// x = L^-T z (so x^T Ks x = 1); ascending. About twice as fast as the same steps in Eigen at the
+// blade's sizes. Returns LAPACK's info: 0, or > n when Ks is not positive definite.
+int generalized_eigenpairs(const Eigen::MatrixXd& Ms, const Eigen::MatrixXd& Ks, Eigen::VectorXd& values,
+                           Eigen::MatrixXd& vectors) {
+  const int n = int(Ms.rows()), itype = 1;
+  vectors = Ms;  // overwritten by the eigenvectors
+  Eigen::MatrixXd b = Ks;  // overwritten by the Cholesky factor
   values.resize(n);
   int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
   double work_query = 0.0;
-  dsyevd_("V", "L", &n, vectors.data(), &n, values.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
-  if (info != 0) return false;
+  dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), &work_query, &lwork, &iwork_query,
+          &liwork, &info);
+  if (info != 0) return info;
   lwork = std::max(1, int(work_query));
   liwork = std::max(1, iwork_query);
   std::vector<double> work(lwork);
   std::vector<int> iwork(liwork);
-  dsyevd_("V", "L", &n, vectors.data(), &n, values.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
-  return info == 0;
+  dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), work.data(), &lwork, iwork.data(),
+          &liwork, &info);
+  return info;
 }
 
 // Dense path: every mode of L^-1 M L^-T (small models, or when Lanczos does not converge).
 std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::MatrixXd& Ms, double sigma, int keep) {
-  Eigen::LLT<Eigen::MatrixXd> llt(Ks);
-  if (llt.info() != Eigen::Success) not_positive_definite();
-  Eigen::MatrixXd B = llt.matrixL().solve(Ms);
-  B = llt.matrixL().solve(B.transpose()).eval();  // L^-1 M L^-T
-  B = 0.5 * (B + B.transpose());
+  const int n = int(Ks.rows());
   Eigen::VectorXd lam;
-  Eigen::MatrixXd Z;
-  if (!symmetric_eigenpairs(B, lam, Z)) {
+  Eigen::MatrixXd X;  // x^T Ks x = 1
+  const int info = generalized_eigenpairs(Ms, Ks, lam, X);
+  if (info > n) not_positive_definite();
+  if (info != 0) {  // LAPACK did not converge: Eigen's QL
+    Eigen::LLT<Eigen::MatrixXd> llt(Ks);
+    if (llt.info() != Eigen::Success) not_positive_definite();
+    Eigen::MatrixXd B = llt.matrixL().solve(Ms);
+    B = llt.matrixL().solve(B.transpose()).eval();  // L^-1 M L^-T
+    B = 0.5 * (B + B.transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
     lam = es.eigenvalues();
-    Z = es.eigenvectors();
+    X = llt.matrixU().solve(es.eigenvectors());
   }
   const double lmax = lam.maxCoeff();  // ascending: the largest are the lowest modes
   std::vector<RealMode> out;
@@ -73,7 +83,7 @@ std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::Matrix
     if (lam(i) <= 1e-13 * lmax) break;  // massless dofs: infinite frequency
     RealMode m;
     m.omega = std::sqrt(std::max(1.0 / lam(i) - sigma, 0.0));
-    m.x = llt.matrixU().solve(Z.col(i));
+    m.x = X.col(i);
     out.push_back(std::move(m));
   }
   return out;

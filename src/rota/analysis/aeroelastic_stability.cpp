@@ -3,10 +3,14 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rota/analysis/mode_labels.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
+
+extern "C" void dgesv_(const int* n, const int* nrhs, double* a, const int* lda, int* ipiv, double* b, const int* ldb,
+                       int* info);
 
 namespace rota::analysis {
 namespace {
@@ -196,13 +200,22 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
   out.basis = nb;
 
   // first-order form in time scaled by Omega: eigenvalues come out per rev
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Mr);
+  // M^-1 [K C] by LAPACK's dgesv (partial pivoting, as Eigen's LU; OpenBLAS's kernels are several
+  // times faster at this size)
   Eigen::MatrixXd KC(nb, 2 * nb);
   KC.leftCols(nb) = Kr / (Om * Om);
   KC.rightCols(nb) = Cr / Om;
+  if (nb > 0) {
+    Eigen::MatrixXd lu = Mr;
+    std::vector<int> pivots(nb);
+    const int nrhs = 2 * nb;
+    int info = 0;
+    dgesv_(&nb, &nrhs, lu.data(), &nb, pivots.data(), KC.data(), &nb, &info);
+    if (info != 0) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  }
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
   A.topRightCorner(nb, nb).setIdentity();
-  A.bottomRows(nb) = -lu.solve(KC);
+  A.bottomRows(nb) = -KC;
   if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
   NonsymmetricEigen es;
   try {

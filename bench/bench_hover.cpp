@@ -6,6 +6,8 @@
 //  - hover_point_modal: the same with a 6-mode + 1 axial-mode basis;
 //  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg, full (modal:0) or 6 + 1 mode
 //    (modal:1) stability, on 1 and 2 threads;
+//  - hover_equilibrium / stability_full / stability_modal: the two steps of a point apart (the
+//    stability at the 8 deg equilibrium);
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
 //    central differences of the residual (counter max_rel_diff: their largest difference
 //    relative to the largest entry).
@@ -98,6 +100,24 @@ const Equilibrium& equilibrium() {
   return e;
 }
 
+void BM_hover_equilibrium(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::solve_hover(composite_case(), collective(8.0)).inflow);
+}
+
+void BM_stability_full(benchmark::State& state) {
+  const Equilibrium& e = equilibrium();
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::aeroelastic_stability(*e.model, e.q, {}).basis);
+}
+
+void BM_stability_modal(benchmark::State& state) {
+  const Equilibrium& e = equilibrium();
+  analysis::StabilityOptions so;
+  so.method = analysis::StabilityMethod::modal;
+  so.modes = 6;
+  so.axial_modes = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::aeroelastic_stability(*e.model, e.q, so).basis);
+}
+
 beam::Tangents differences(const beam::BladeModel& m, const Eigen::VectorXd& q) {
   const int n = m.dofs();
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
@@ -141,6 +161,9 @@ BENCHMARK(BM_collective_sweep_40)
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_hover_equilibrium)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_stability_full)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_stability_modal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_ad)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_fd)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

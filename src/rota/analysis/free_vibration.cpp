@@ -8,10 +8,17 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <stdexcept>
+#include <vector>
 
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/analysis/mode_labels.hpp"
+#include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
+
+extern "C" void dsygvd_(const int* itype, const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
+                        double* b, const int* ldb, double* w, double* work, const int* lwork, int* iwork,
+                        const int* liwork, int* info);
 
 namespace rota::analysis {
 namespace {
@@ -29,22 +36,54 @@ struct RealMode {
       "(the blade is statically unstable, e.g. divergence, or a hinge has no restoring moment)");
 }
 
+// Every eigenpair of M x = lambda Ks x (Ks positive definite) by LAPACK's dsygvd: the Cholesky
+// factor Ks = L L^T, the standard problem L^-1 M L^-T z = lambda z by divide and conquer, and
+// x = L^-T z (so x^T Ks x = 1); ascending. About twice as fast as the same steps in Eigen at the
+// blade's sizes. Returns LAPACK's info: 0, or > n when Ks is not positive definite.
+int generalized_eigenpairs(const Eigen::MatrixXd& Ms, const Eigen::MatrixXd& Ks, Eigen::VectorXd& values,
+                           Eigen::MatrixXd& vectors) {
+  const int n = int(Ms.rows()), itype = 1;
+  vectors = Ms;  // overwritten by the eigenvectors
+  Eigen::MatrixXd b = Ks;  // overwritten by the Cholesky factor
+  values.resize(n);
+  int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+  double work_query = 0.0;
+  dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), &work_query, &lwork, &iwork_query,
+          &liwork, &info);
+  if (info != 0) return info;
+  lwork = std::max(1, int(work_query));
+  liwork = std::max(1, iwork_query);
+  std::vector<double> work(lwork);
+  std::vector<int> iwork(liwork);
+  dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), work.data(), &lwork, iwork.data(),
+          &liwork, &info);
+  return info;
+}
+
 // Dense path: every mode of L^-1 M L^-T (small models, or when Lanczos does not converge).
 std::vector<RealMode> dense_modes(const Eigen::MatrixXd& Ks, const Eigen::MatrixXd& Ms, double sigma, int keep) {
-  Eigen::LLT<Eigen::MatrixXd> llt(Ks);
-  if (llt.info() != Eigen::Success) not_positive_definite();
-  Eigen::MatrixXd B = llt.matrixL().solve(Ms);
-  B = llt.matrixL().solve(B.transpose()).eval();  // L^-1 M L^-T
-  B = 0.5 * (B + B.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
-  const Eigen::VectorXd& lam = es.eigenvalues();  // ascending: the largest are the lowest modes
-  const double lmax = lam.maxCoeff();
+  const int n = int(Ks.rows());
+  Eigen::VectorXd lam;
+  Eigen::MatrixXd X;  // x^T Ks x = 1
+  const int info = generalized_eigenpairs(Ms, Ks, lam, X);
+  if (info > n) not_positive_definite();
+  if (info != 0) {  // LAPACK did not converge: Eigen's QL
+    Eigen::LLT<Eigen::MatrixXd> llt(Ks);
+    if (llt.info() != Eigen::Success) not_positive_definite();
+    Eigen::MatrixXd B = llt.matrixL().solve(Ms);
+    B = llt.matrixL().solve(B.transpose()).eval();  // L^-1 M L^-T
+    B = 0.5 * (B + B.transpose());
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(B);
+    lam = es.eigenvalues();
+    X = llt.matrixU().solve(es.eigenvectors());
+  }
+  const double lmax = lam.maxCoeff();  // ascending: the largest are the lowest modes
   std::vector<RealMode> out;
   for (int i = int(lam.size()) - 1; i >= 0 && int(out.size()) < keep; --i) {
     if (lam(i) <= 1e-13 * lmax) break;  // massless dofs: infinite frequency
     RealMode m;
     m.omega = std::sqrt(std::max(1.0 / lam(i) - sigma, 0.0));
-    m.x = llt.matrixU().solve(es.eigenvectors().col(i));
+    m.x = X.col(i);
     out.push_back(std::move(m));
   }
   return out;
@@ -260,17 +299,28 @@ std::vector<Mode> modes_from_tangents(const beam::BladeModel& model, const beam:
     A.topRightCorner(nb, nb).setIdentity();
     A.bottomLeftCorner(nb, nb) = -Minv * Kr;
     A.bottomRightCorner(nb, nb) = -Minv * Cr;
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-    const Eigen::MatrixXcd V = es.eigenvectors();  // assembled from the Schur form at each call
+    // LAPACK's dgeev (about three times faster than Eigen's EigenSolver here), the displacement
+    // half of the vectors; Eigen's when LAPACK reports a failure
+    Eigen::VectorXcd values;
+    Eigen::MatrixXcd V;
+    try {
+      NonsymmetricEigen es = nonsymmetric_eigen(A, true, nb);
+      values = std::move(es.values);
+      V = std::move(es.vectors);
+    } catch (const std::runtime_error&) {
+      Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+      values = es.eigenvalues();
+      V = es.eigenvectors().topRows(nb);
+    }
     struct Root {
       double omega;
       Eigen::VectorXcd z;
     };
     std::vector<Root> roots;
     for (int i = 0; i < 2 * nb; ++i) {
-      const std::complex<double> s = es.eigenvalues()(i);
+      const std::complex<double> s = values(i);
       if (s.imag() < 0 || (s.imag() == 0 && s.real() > 0)) continue;  // one of each pair
-      roots.push_back({std::abs(s), V.col(i).head(nb)});
+      roots.push_back({std::abs(s), V.col(i)});
     }
     std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.omega < b.omega; });
     for (int i = 0; i < int(roots.size()) && i < o.count; ++i) {

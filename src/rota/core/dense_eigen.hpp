@@ -1,17 +1,19 @@
 #pragma once
 // Eigenvalues and right eigenvectors of a real nonsymmetric matrix by LAPACK's dgeev (OpenBLAS):
-// four times faster than Eigen's EigenSolver at the sizes of a blade's first-order system
-// (300 x 300: 40 ms against 170 ms). Serialized by the BLAS lock (core/blas_lock.hpp).
+// about three times faster than Eigen's EigenSolver at the sizes of a blade's first-order system
+// (300 x 300: 27 ms against 77 ms). Safe to call from several threads at once: it does not take
+// the BLAS lock (core/blas_lock.hpp says why; tests/unit/test_dense_eigen_threads.cpp checks it).
 #include <Eigen/Dense>
 
 namespace rota {
 
 struct NonsymmetricEigen {
   Eigen::VectorXcd values;
-  Eigen::MatrixXcd vectors;  // column k belongs to values(k), unit 2-norm (empty when not asked)
+  Eigen::MatrixXcd vectors;  // column k belongs to values(k), unit 2-norm over all n components (empty when not asked), its first `rows` components
 };
 
 // Throws std::runtime_error when LAPACK reports a failure (the QR algorithm did not converge).
-NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors = true);
+// rows >= 0: only the first `rows` components of each eigenvector are returned.
+NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors = true, int rows = -1);
 
 }  // namespace rota

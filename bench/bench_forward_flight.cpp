@@ -61,12 +61,11 @@ rotor::FlightCondition propulsive() {
   return fc;
 }
 
-analysis::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6, int threads = 1) {
+analysis::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6) {
   analysis::ForwardFlightOptions o;
   o.basis.modes = 8;
   o.basis.axial_dofs = axial_dofs;
   o.harmonics = harmonics;
-  o.threads = threads;
   return o;
 }
 
@@ -79,11 +78,13 @@ const analysis::ForwardFlightResult& trimmed(bool axial_dofs) {
 
 void BM_trim(benchmark::State& state) {
   analysis::ForwardFlightResult r;
-  const analysis::ForwardFlightOptions o = options(true, 6, int(state.range(0)));
+  const analysis::ForwardFlightOptions o = options(true, 6);
+  analysis::set_flight_threads(int(state.range(0)));
   for (auto _ : state) {
     r = analysis::solve_forward_flight(composite_case(), propulsive(), o);
     benchmark::DoNotOptimize(r.hub.mean(2));
   }
+  analysis::set_flight_threads(1);
   state.counters["iterations"] = r.iterations;
   state.counters["coordinates"] = r.blade->modes();
   state.counters["ct_over_sigma"] = r.ct_over_sigma;
@@ -95,12 +96,13 @@ void BM_floquet(benchmark::State& state) {
   rotor::ModalBlade blade = *t.blade;
   analysis::FloquetOptions o;
   o.coefficient_samples = 24;
-  o.threads = int(state.range(0));
+  analysis::set_flight_threads(int(state.range(0)));
   analysis::FloquetResult r;
   for (auto _ : state) {
     r = analysis::floquet_stability(blade, t.controls, t.condition.advance_ratio, t.response, o);
     benchmark::DoNotOptimize(r.exponents.front().s);
   }
+  analysis::set_flight_threads(1);
   state.counters["steps"] = r.steps_per_rev;
   state.counters["evaluations"] = r.evaluations;
   state.counters["least_damped_re"] = r.exponents.front().s.real();

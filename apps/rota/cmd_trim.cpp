@@ -15,6 +15,7 @@
 #include "rota/io/flight_output.hpp"
 #include "rota/io/plots.hpp"
 #include "rota/io/section_output.hpp"
+#include "sweep_analyses.hpp"
 
 namespace rota::app {
 namespace {
@@ -71,10 +72,6 @@ int run_flight(const FlightOptions& o, bool floquet) {
   if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
   analysis::ForwardFlightOptions fo = run.spec.flight.solution;
-  if (o.method == "time-marching" && fo.basis.axial_dofs)
-    throw InputError(SourceLocation{o.case_file, 0, 0},
-                     "--method time-marching integrates explicitly (RK4) and cannot resolve the axial dofs' "
-                     "frequencies (hundreds per rev): set `solution: {axial: modes}` for the comparison");
   fo.progress = [](const std::string& line) { spdlog::info("{}", line); };
   spdlog::info("forward flight: coupled trim and response by harmonic balance");
   analysis::ForwardFlightResult r = analysis::solve_forward_flight(run.structure, *run.spec.flight.flight, fo);
@@ -84,6 +81,11 @@ int run_flight(const FlightOptions& o, bool floquet) {
     analysis::TimeMarchingOptions to;
     to.harmonics = r.harmonics;
     to.load_samples = r.azimuths;
+    if (r.blade->basis().size() > r.blade->basis().mode_count) {
+      to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs are stiff
+      to.steps_per_rev = 252;                     // 4/rev hub loads within 0.5 % of the balance
+      to.tolerance = 1e-7;
+    }
     to.progress = [](int rev, double err) { spdlog::info("  revolution {:3d}  periodicity {:.2e}", rev, err); };
     spdlog::info("time marching at the trimmed controls");
     const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
@@ -120,7 +122,37 @@ int run_flight(const FlightOptions& o, bool floquet) {
   return 0;
 }
 
+analysis::SweepPoint flight_point(const BladeRun& run, bool floquet) {
+  if (!run.spec.flight.flight) throw ConvergenceError("the case has no `flight` block");
+  const analysis::ForwardFlightResult r =
+      analysis::solve_forward_flight(run.structure, *run.spec.flight.flight, run.spec.flight.solution);
+  analysis::SweepPoint p;
+  const rotor::Controls& u = r.controls;
+  p.scalars = {{"collective_deg", u.collective / kDeg}, {"cyclic_cos_deg", u.cyclic_cos / kDeg},
+               {"cyclic_sin_deg", u.cyclic_sin / kDeg}, {"shaft_angle_deg", u.shaft_angle / kDeg},
+               {"inflow", u.inflow},                     {"ct_over_sigma", r.ct_over_sigma}};
+  const rotor::Load6 a = r.hub.harmonic(r.hub.blades).amplitude();
+  for (int k = 0; k < 6; ++k)
+    p.scalars.push_back({std::string(kLoadNames[k]) + "_nbrev", a(k) / (k < 3 ? r.force_scale : r.moment_scale)});
+  p.scalars.push_back({"objective", io::vibration_objective(r)});
+  if (!floquet) return p;
+  analysis::FloquetOptions fo;
+  fo.steps_per_rev = run.spec.flight.floquet_steps;
+  fo.coefficient_samples = run.spec.flight.floquet_samples;
+  const analysis::FloquetResult fl = analysis::floquet_stability(*r.blade, u, r.condition.advance_ratio, r.response, fo);
+  const int m = r.blade->basis().mode_count;
+  for (std::size_t i = 0; i < fl.exponents.size() && i < kPrintedExponents; ++i) {
+    const analysis::FloquetExponent& e = fl.exponents[i];
+    p.eigen.push_back({e.label, e.s.real(), e.s.imag(), e.damping_ratio, e.vector.head(m)});
+  }
+  p.scalars.push_back({"stable", fl.stable() ? 1.0 : 0.0});
+  return p;
+}
+
 }  // namespace
+
+analysis::SweepPoint trim_sweep_point(const BladeRun& run) { return flight_point(run, false); }
+analysis::SweepPoint floquet_sweep_point(const BladeRun& run) { return flight_point(run, true); }
 
 int run_trim(const FlightOptions& o) { return run_flight(o, false); }
 int run_floquet(const FlightOptions& o) { return run_flight(o, true); }

@@ -53,6 +53,11 @@ analysis::SweepPoint modes_sweep_point(const BladeRun& run);
 // `hover`: the lowest 12 eigenvalues of the hover stability with their eigenvectors; scalars
 // collective_deg, ct_over_sigma, inflow, tip_u1, tip_u2, tip_u3, tip_twist, stable (1 or 0).
 analysis::SweepPoint hover_sweep_point(const BladeRun& run);
+// `trim`: no eigenvalues; scalars collective_deg, cyclic_cos_deg, cyclic_sin_deg, shaft_angle_deg,
+// inflow, ct_over_sigma, the nondimensional N_b/rev hub loads Fx..Mz_nbrev and objective.
+analysis::SweepPoint trim_sweep_point(const BladeRun& run);
+// `floquet`: as `trim`, and the Floquet exponents (eigenvectors: their modal displacement part).
+analysis::SweepPoint floquet_sweep_point(const BladeRun& run);
 // `static`: no eigenvalues; scalars tip_u1, tip_u2, tip_u3, tip_twist, tip_slope_flap,
 // tip_slope_lag and iterations (Newton, all load steps).
 analysis::SweepPoint static_sweep_point(const BladeRun& run);

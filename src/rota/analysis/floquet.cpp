@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "rota/analysis/aeroelastic_stability.hpp"
+#include "rota/analysis/flight_parallel.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
@@ -176,12 +178,18 @@ FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls&
     out.averaged_system = sum / (2.0 * N);
   } else {
     const int S = o.coefficient_samples;
-    std::vector<Eigen::MatrixXd> samples{A_start};
-    for (int s = 1; s < S; ++s) {
-      samples.push_back(system_matrix(blade, u, mu, 2.0 * M_PI * s / S, y));
+    std::vector<Eigen::MatrixXd> samples(S);
+    samples[0] = A_start;
+    // the samples are independent: on flight_threads() threads (each its own copy of the blade)
+    std::mutex progress_lock;
+    int done = 1;
+    parallel_blade_loop(blade, S - 1, [&](rotor::ModalBlade& b, int k) {
+      const int s = k + 1;
+      samples[s] = system_matrix(b, u, mu, 2.0 * M_PI * s / S, y);
+      const std::lock_guard<std::mutex> lock(progress_lock);
       ++out.evaluations;
-      if (o.progress) o.progress(s + 1, S);
-    }
+      if (o.progress) o.progress(++done, S);
+    });
     const TrigonometricInterpolant A(samples);
     Phi = rk4_monodromy(N, A_start, A, sum);
     out.averaged_system = A.mean();  // the interpolant's mean: the trace identity holds for it

@@ -84,7 +84,6 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     for (int j = mc; j < m; ++j) axial.push_back(h * m + j);
 
   CoupledSolution out;
-  State s = evaluate(Y, u, true);
   // the size of the blade equations' forcing: their residual with no response at the start, but
   // at least that of a modal deflection of 1 % R (near hover the reference state is already
   // nearly the solution and the forcing vanishes): f ~ nu^2 y with y ~ sqrt(blade mass) x deflection
@@ -92,10 +91,22 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   for (const auto& el : blade.model().elements())
     for (std::size_t g = 0; g < el.points.size(); ++g) blade_mass += el.weights[g] * el.points[g].section.mass;
   const double floor = 0.01 * std::sqrt(blade_mass) * blade.model().input().rotor.radius;
-  const double forcing = std::max(floor, evaluate(Eigen::VectorXd::Zero(N), u, false).hb.residual.cwiseAbs().maxCoeff());
+  const bool from_rest = Y.isZero(0.0);
+  State s = evaluate(Y, u, false);  // the derivatives only when a Newton step needs them
+  const double forcing =
+      std::max(floor, (from_rest ? s : evaluate(Eigen::VectorXd::Zero(N), u, false)).hb.residual.cwiseAbs().maxCoeff());
   auto merit = [&](const State& st) {
     return std::pow(st.hb.residual.norm() / forcing, 2) + std::pow(st.trim.norm() / 1e-3, 2);
   };
+  // The Jacobian and its factors are kept from one iteration to the next while the iteration
+  // converges fast (a modified Newton step): when the last step reduced the merit's square root
+  // by kReuse or more, the Jacobian it was taken with is still that close to the current one.
+  // A step with a kept Jacobian that does not reduce the merit is not taken: the Jacobian is
+  // recomputed there and the step repeated.
+  constexpr double kReuse = 1e-2;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu, lu_axial;
+  bool have_jacobian = false;
+  double contraction = 1.0;  // sqrt(merit after / before) of the last step
   for (int it = 0;; ++it) {
     const double rb = s.hb.residual.cwiseAbs().maxCoeff() / forcing;
     const double rt = nt ? s.trim.cwiseAbs().maxCoeff() : 0.0;
@@ -115,80 +126,92 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
           "forward flight at mu = {:.3f}: no coupled trim after {} Newton iterations (|f| {:.2e}, |trim| {:.2e}); "
           "try more harmonics or modes, a lower advance ratio, or check that the trim targets can be reached",
           mu, it, rb, rt));
-    // Jacobian: blade-blade exact (AD); blade-trim and trim-trim by central differences in the
-    // controls (they enter through the blade frame's geometry); trim-blade exact (linear in the loads)
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N + nt, N + nt);
-    J.topLeftCorner(N, N) = s.hb.d_residual;
-    if (nt) {
-      const Eigen::MatrixXd G = trim_residual_load_gradient(fc, u, s.in);
-      Eigen::MatrixXd dL(8, N);
-      dL.topRows<3>() = s.hb.d_mean_hub.topRows<3>() / sc.force;
-      dL.middleRows<3>(3) = s.hb.d_mean_hub.bottomRows<3>() / sc.moment;
-      dL.row(6).setZero(), dL.row(7).setZero();
-      dL.row(6).segment(1 * m, m) = tf.per_mode.transpose() / tf.length;
-      dL.row(7).segment(2 * m, m) = tf.per_mode.transpose() / tf.length;
-      J.bottomLeftCorner(nt, N) = G * dL;
-      const TrimVector t0 = to_vector(u);
-      for (int k = 0; k < nt; ++k) {
-        const int v = unknowns[k];
-        const double h = 1e-6;
-        TrimVector tp = t0, tm = t0;
-        tp(v) += h, tm(v) -= h;
-        if (v == kShaftAngle) {  // the blade does not see the shaft angle (mu is given)
-          J.bottomRows(nt).col(N + k) = (trim_residual(fc, from_vector(tp), s.in) - trim_residual(fc, from_vector(tm), s.in)) / (2 * h);
-          continue;
-        }
-        const State sp = evaluate(Y, from_vector(tp), false), sm = evaluate(Y, from_vector(tm), false);
-        J.topRows(N).col(N + k) = (sp.hb.residual - sm.hb.residual) / (2 * h);
-        J.bottomRows(nt).col(N + k) = (sp.trim - sm.trim) / (2 * h);
-      }
-    }
-    Eigen::VectorXd rhs(N + nt);
-    rhs << s.hb.residual, s.trim;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
-    const Eigen::VectorXd dx = -lu.solve(rhs);
-    if (!finite(dx))
-      throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: singular coupled Jacobian", mu));
-    // The axial coordinates' correction: the Newton step is linear, but the foreshortening of a
-    // flap change is quadratic and stiff (EA), so after each step the axial equations are
-    // re-solved with the rest held (chord iterations on the axial block of the Jacobian).
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_axial;
-    if (!axial.empty()) {
-      Eigen::MatrixXd Jaa(axial.size(), axial.size());
-      for (std::size_t a = 0; a < axial.size(); ++a)
-        for (std::size_t b = 0; b < axial.size(); ++b) Jaa(a, b) = J(axial[a], axial[b]);
-      lu_axial.compute(Jaa);
-    }
-    auto axial_correction = [&](Eigen::VectorXd& Yt, const rotor::Controls& ut, State& st) {
-      for (int k = 0; k < 3 && !axial.empty(); ++k) {
-        Eigen::VectorXd ra(axial.size());
-        for (std::size_t a = 0; a < axial.size(); ++a) ra(a) = st.hb.residual(axial[a]);
-        const Eigen::VectorXd d = lu_axial.solve(ra);
-        for (std::size_t a = 0; a < axial.size(); ++a) Yt(axial[a]) -= d(a);
-        st = evaluate(Yt, ut, false);
-      }
-    };
-    // backtracking on the scaled residual
     const double m0 = merit(s);
-    double step = 1.0;
-    for (int ls = 0;; ++ls) {
-      Eigen::VectorXd Yt = Y + step * dx.head(N);
-      TrimVector tv = to_vector(u);
-      for (int k = 0; k < nt; ++k) tv(unknowns[k]) += step * dx(N + k);
-      const rotor::Controls ut = from_vector(tv);
-      State st = evaluate(Yt, ut, false);
-      if (finite(st.hb.residual)) axial_correction(Yt, ut, st);
-      const bool ok = finite(st.hb.residual) && finite(st.trim);
-      if ((ok && merit(st) < m0) || (ok && ls >= 6)) {
-        Y = Yt;
-        u = ut;
-        break;
+    for (bool fresh = !have_jacobian || contraction > kReuse;; fresh = true) {
+      if (fresh) {
+        // Jacobian: blade-blade exact (AD); blade-trim and trim-trim by forward differences in
+        // the controls from the current state (they enter through the blade frame's geometry);
+        // trim-blade exact (linear in the loads)
+        if (s.hb.d_residual.size() == 0) s = evaluate(Y, u, true);
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N + nt, N + nt);
+        J.topLeftCorner(N, N) = s.hb.d_residual;
+        if (nt) {
+          const Eigen::MatrixXd G = trim_residual_load_gradient(fc, u, s.in);
+          Eigen::MatrixXd dL(8, N);
+          dL.topRows<3>() = s.hb.d_mean_hub.topRows<3>() / sc.force;
+          dL.middleRows<3>(3) = s.hb.d_mean_hub.bottomRows<3>() / sc.moment;
+          dL.row(6).setZero(), dL.row(7).setZero();
+          dL.row(6).segment(1 * m, m) = tf.per_mode.transpose() / tf.length;
+          dL.row(7).segment(2 * m, m) = tf.per_mode.transpose() / tf.length;
+          J.bottomLeftCorner(nt, N) = G * dL;
+          const TrimVector t0 = to_vector(u);
+          for (int k = 0; k < nt; ++k) {
+            const int v = unknowns[k];
+            const double h = 1e-6;
+            TrimVector tp = t0, tm = t0;
+            tp(v) += h, tm(v) -= h;
+            if (v == kShaftAngle) {  // the blade does not see the shaft angle (mu is given)
+              J.bottomRows(nt).col(N + k) =
+                  (trim_residual(fc, from_vector(tp), s.in) - trim_residual(fc, from_vector(tm), s.in)) / (2 * h);
+              continue;
+            }
+            const State sp = evaluate(Y, from_vector(tp), false);
+            J.topRows(N).col(N + k) = (sp.hb.residual - s.hb.residual) / h;
+            J.bottomRows(nt).col(N + k) = (sp.trim - s.trim) / h;
+          }
+        }
+        lu.compute(J);
+        // The axial coordinates' correction: the Newton step is linear, but the foreshortening
+        // of a flap change is quadratic and stiff (EA), so after each step the axial equations
+        // are re-solved with the rest held (chord iterations on the axial block of the Jacobian).
+        if (!axial.empty()) {
+          Eigen::MatrixXd Jaa(axial.size(), axial.size());
+          for (std::size_t a = 0; a < axial.size(); ++a)
+            for (std::size_t b = 0; b < axial.size(); ++b) Jaa(a, b) = J(axial[a], axial[b]);
+          lu_axial.compute(Jaa);
+        }
+        have_jacobian = true;
       }
-      if (ls >= 6)
-        throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: the line search found no finite response", mu));
-      step *= 0.5;
+      Eigen::VectorXd rhs(N + nt);
+      rhs << s.hb.residual, s.trim;
+      const Eigen::VectorXd dx = -lu.solve(rhs);
+      if (!finite(dx))
+        throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: singular coupled Jacobian", mu));
+      auto axial_correction = [&](Eigen::VectorXd& Yt, const rotor::Controls& ut, State& st) {
+        for (int k = 0; k < 3 && !axial.empty(); ++k) {
+          Eigen::VectorXd ra(axial.size());
+          for (std::size_t a = 0; a < axial.size(); ++a) ra(a) = st.hb.residual(axial[a]);
+          const Eigen::VectorXd d = lu_axial.solve(ra);
+          for (std::size_t a = 0; a < axial.size(); ++a) Yt(axial[a]) -= d(a);
+          st = evaluate(Yt, ut, false);
+        }
+      };
+      // backtracking on the scaled residual
+      bool taken = false;
+      double step = 1.0;
+      for (int ls = 0;; ++ls) {
+        Eigen::VectorXd Yt = Y + step * dx.head(N);
+        TrimVector tv = to_vector(u);
+        for (int k = 0; k < nt; ++k) tv(unknowns[k]) += step * dx(N + k);
+        const rotor::Controls ut = from_vector(tv);
+        State st = evaluate(Yt, ut, false);
+        if (finite(st.hb.residual)) axial_correction(Yt, ut, st);
+        const bool ok = finite(st.hb.residual) && finite(st.trim);
+        if (!fresh && !(ok && merit(st) < m0)) break;  // a kept Jacobian: recompute it instead
+        if ((ok && merit(st) < m0) || (ok && ls >= 6)) {
+          contraction = std::sqrt(merit(st) / m0);
+          Y = Yt;
+          u = ut;
+          s = std::move(st);  // without derivatives: computed when the next step needs them
+          taken = true;
+          break;
+        }
+        if (ls >= 6)
+          throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: the line search found no finite response", mu));
+        step *= 0.5;
+      }
+      if (taken) break;
     }
-    s = evaluate(Y, u, true);
   }
   out.last = s.hb;
   out.flap_1c = s.in.flap_1c;

@@ -1,9 +1,19 @@
 #include "rota/analysis/harmonic_balance.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
+#include "rota/analysis/flight_parallel.hpp"
+
 namespace rota::analysis {
+
+namespace {
+std::atomic<int> g_flight_threads{1};
+}
+
+void set_flight_threads(int threads) { g_flight_threads = std::max(1, threads); }
+int flight_threads() { return g_flight_threads; }
 
 int default_azimuths(int harmonics, int blades) {
   const int need = std::max(24, 4 * harmonics + 4);
@@ -47,36 +57,62 @@ HarmonicBalanceEvaluation HarmonicBalance::evaluate(rotor::ModalBlade& blade, co
   HarmonicBalanceEvaluation out;
   out.residual = Eigen::VectorXd::Zero(N);
   out.root.resize(n_);
-  if (derivatives) {
-    out.d_residual = Eigen::MatrixXd::Zero(N, N);
-    out.d_mean_hub = Eigen::MatrixXd::Zero(6, N);
-  }
+  // the blade at the n azimuths (independent: on flight_threads() threads)
+  std::vector<rotor::ModalEvaluation> evs(n_);
+  parallel_blade_loop(blade, n_, [&](rotor::ModalBlade& b, int i) {
+    const Eigen::VectorXd y = A * E_.row(i).transpose(), yp = A * E1_.row(i).transpose(),
+                          ypp = A * E2_.row(i).transpose();
+    evs[i] = b.evaluate(u, mu, azimuth(i), y, yp, ypp, derivatives);
+  });
   // Galerkin weights: the mean, and twice the mean of cos/sin for the harmonics
   auto weight = [](int h) { return h == 0 ? 1.0 : 2.0; };
   for (int i = 0; i < n_; ++i) {
     const double psi = azimuth(i);
-    const Eigen::VectorXd y = A * E_.row(i).transpose(), yp = A * E1_.row(i).transpose(),
-                          ypp = A * E2_.row(i).transpose();
-    const rotor::ModalEvaluation ev = blade.evaluate(u, mu, psi, y, yp, ypp, derivatives);
+    const rotor::ModalEvaluation& ev = evs[i];
     out.root[i] = ev.root;
     // this blade's share of the mean hub load: N_b identical blades, the mean over the azimuth
     rotor::Load6 fixed;
     fixed << rotor::to_hub_frame(ev.root.head<3>(), psi), rotor::to_hub_frame(ev.root.tail<3>(), psi);
     out.mean_hub += double(blades_) / n_ * fixed;
     for (int h = 0; h < nb; ++h) out.residual.segment(h * m_, m_) += (weight(h) * E_(i, h) / n_) * ev.f;
-    if (!derivatives) continue;
-    const double c = std::cos(psi), s = std::sin(psi);
+  }
+  if (!derivatives) return out;
+  // d f_h / d Y_k = sum_i w_h E_ih / n (K_i E_ik + C_i E'_ik + M_i E''_ik): every block (h, k) a
+  // combination of the 3n matrices K_i, C_i, M_i, all at once as one product of their columns
+  // (m^2 x 3n) with the weights (3n x (2 N_h + 1)^2); the hub loads' likewise.
+  const int mm = m_ * m_;
+  Eigen::MatrixXd S(mm, 3 * n_), W(3 * n_, nb * nb), Sr(6 * m_, 3 * n_), Wr(3 * n_, nb);
+  for (int i = 0; i < n_; ++i) {
+    const rotor::ModalEvaluation& ev = evs[i];
+    S.col(3 * i) = Eigen::Map<const Eigen::VectorXd>(ev.K.data(), mm);
+    S.col(3 * i + 1) = Eigen::Map<const Eigen::VectorXd>(ev.C.data(), mm);
+    S.col(3 * i + 2) = Eigen::Map<const Eigen::VectorXd>(ev.M.data(), mm);
+    const double psi = azimuth(i), c = std::cos(psi), s = std::sin(psi);
     Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Zero();
     T.block<3, 3>(0, 0) << c, -s, 0, s, c, 0, 0, 0, 1;
     T.block<3, 3>(3, 3) = T.block<3, 3>(0, 0);
+    const Eigen::MatrixXd Ty = T * ev.root_y, Typ = T * ev.root_yp, Typp = T * ev.root_ypp;
+    Sr.col(3 * i) = Eigen::Map<const Eigen::VectorXd>(Ty.data(), 6 * m_);
+    Sr.col(3 * i + 1) = Eigen::Map<const Eigen::VectorXd>(Typ.data(), 6 * m_);
+    Sr.col(3 * i + 2) = Eigen::Map<const Eigen::VectorXd>(Typp.data(), 6 * m_);
     for (int k = 0; k < nb; ++k) {
-      // d f_i / d Y_k = K E_ik + C E'_ik + M E''_ik
-      const Eigen::MatrixXd D = ev.K * E_(i, k) + ev.C * E1_(i, k) + ev.M * E2_(i, k);
-      for (int h = 0; h < nb; ++h)
-        out.d_residual.block(h * m_, k * m_, m_, m_) += (weight(h) * E_(i, h) / n_) * D;
-      const Eigen::MatrixXd Dr = ev.root_y * E_(i, k) + ev.root_yp * E1_(i, k) + ev.root_ypp * E2_(i, k);
-      out.d_mean_hub.middleCols(k * m_, m_) += (double(blades_) / n_) * (T * Dr);
+      for (int h = 0; h < nb; ++h) {
+        const double a = weight(h) * E_(i, h) / n_;
+        W(3 * i, h * nb + k) = a * E_(i, k);
+        W(3 * i + 1, h * nb + k) = a * E1_(i, k);
+        W(3 * i + 2, h * nb + k) = a * E2_(i, k);
+      }
+      const double b = double(blades_) / n_;
+      Wr(3 * i, k) = b * E_(i, k), Wr(3 * i + 1, k) = b * E1_(i, k), Wr(3 * i + 2, k) = b * E2_(i, k);
     }
+  }
+  const Eigen::MatrixXd B = S * W, Br = Sr * Wr;
+  out.d_residual.resize(N, N);
+  out.d_mean_hub.resize(6, N);
+  for (int k = 0; k < nb; ++k) {
+    for (int h = 0; h < nb; ++h)
+      out.d_residual.block(h * m_, k * m_, m_, m_) = Eigen::Map<const Eigen::MatrixXd>(B.col(h * nb + k).data(), m_, m_);
+    out.d_mean_hub.middleCols(k * m_, m_) = Eigen::Map<const Eigen::MatrixXd>(Br.col(k).data(), 6, m_);
   }
   return out;
 }

@@ -46,4 +46,10 @@ class HarmonicBalance {
 // The default number of azimuths: a multiple of the blade count, at least 4 N_h + 4 and 24.
 int default_azimuths(int harmonics, int blades);
 
+// Threads for the blade evaluations of forward flight (the azimuths of one balance evaluation,
+// Floquet's coefficient samples), process-wide; 1 (the default): all on the calling thread.
+// The results do not depend on it (each azimuth on its own copy of the blade, summed in order).
+void set_flight_threads(int threads);
+int flight_threads();
+
 }  // namespace rota::analysis

@@ -1,0 +1,117 @@
+// `rota trim` and `rota floquet` end to end: a small forward-flight case (text, JSON, files),
+// broken flight inputs (exit code 2 at the offending line), and a trim that is not reached
+// (exit code 3, no result written).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rota::test;
+
+// A valid forward-flight case; the line numbers below refer to it.
+const std::string kFlight = R"(rota: 1
+units: SI
+rotor: {blades: 4, radius: 4.91, rpm: 425}
+blade:
+  elements: 5
+  stations: [{r: 0, properties: {EA: 1.0e8, GJ: 44809.3, EI_flap: 74267.6, EI_lag: 225086.0, mass: 6.46, k_m1: 0.0, k_m2: 0.12275}}]
+aero: {solidity: 0.07, lock_number: 5.5}
+flight:
+  advance_ratio: 0.25
+  trim: propulsive
+solution: {modes: 5, harmonics: 4}
+)";
+
+class FlightCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rota_flight_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Output rota(const std::string& args) const { return run_rota(args, dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return "'" + p.string() + "'";
+  }
+  fs::path dir_;
+};
+
+TEST_F(FlightCli, FloquetGivesTrimHubLoadsTipResponseAndExponents) {
+  const fs::path out = dir_ / "ff";
+  const Output o = rota("floquet " + write("ff.yaml", kFlight) + " --json -o '" + out.string() + "' --no-plots");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["command"], "floquet");
+  for (const char* k : {"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg", "shaft_angle_deg", "inflow"})
+    EXPECT_TRUE(j["trim"].contains(k)) << k;
+  // trimmed to the default weight coefficient
+  EXPECT_NEAR(j["thrust_coefficient"].get<double>(), 0.005, 2e-4);
+  const auto& h = j["hub_loads"]["harmonics"];
+  ASSERT_GE(h.size(), 4u);
+  for (const char* k : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) {
+    EXPECT_TRUE(h[3][k].contains("amplitude_nondimensional")) << k;
+    EXPECT_GT(h[3][k]["amplitude"].get<double>(), 0.0) << k;                         // 4/rev
+    EXPECT_LT(h[0][k]["amplitude"].get<double>(), 1e-9 * h[3][k]["amplitude"].get<double>() + 1e-9) << k;  // 1/rev
+  }
+  EXPECT_GT(j["hub_loads"]["objective"].get<double>(), 0.0);
+  EXPECT_EQ(j["tip_response"].size(), 72u);
+  ASSERT_FALSE(j["floquet"].empty());
+  for (const auto& e : j["floquet"]) {
+    EXPECT_TRUE(e.contains("label"));
+    EXPECT_LT(e["real_per_rev"].get<double>(), 0.0);  // the baseline is stable
+  }
+  for (const char* f : {"result.json", "tip_response.csv", "hub_loads.csv", "hub_history.csv", "modal_response.csv",
+                        "floquet.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+TEST_F(FlightCli, BrokenFlightInputsGiveExitCode2AtTheirLine) {
+  struct Case {
+    std::string name, text;
+    int line;
+    std::string fragment;
+  };
+  const std::string& f = kFlight;
+  const std::vector<Case> cases{
+      {"negative_mu", replace(f, "advance_ratio: 0.25", "advance_ratio: -0.1"), 9, "advance_ratio"},
+      {"huge_mu", replace(f, "advance_ratio: 0.25", "advance_ratio: 1.5"), 9, "at most 1"},
+      {"unknown_trim", replace(f, "trim: propulsive", "trim: {glide: {}}"), 10, "unknown trim"},
+      {"trim_word", replace(f, "trim: propulsive", "trim: wind_tunnel"), 10, "trim"},
+      {"tunnel_without_thrust", replace(f, "trim: propulsive", "trim: {wind_tunnel: {shaft_deg: 2}}"), 10, "ct_over_sigma"},
+      {"unknown_flight_key", replace(f, "advance_ratio: 0.25", "advance_ratio: 0.25\n  speed: 70"), 10, "speed"},
+      {"few_azimuths", replace(f, "harmonics: 4}", "harmonics: 4, azimuths: 8}"), 11, "azimuths"},
+      {"flight_without_aero", replace(f, "aero: {solidity: 0.07, lock_number: 5.5}\n", ""), 8, "aero"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Output r = rota("trim " + write(c.name + ".yaml", c.text));
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(c.name + ".yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
+  }
+  // a case without `flight`
+  const Output r = rota("trim " + write("no_flight.yaml", delete_lines(f, 8, 10)));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("flight"), std::string::npos) << r.err;
+}
+
+// One Newton iteration cannot reach the trim: reported as not converged (exit 3), nothing written.
+TEST_F(FlightCli, TrimNotReachedExitsWith3) {
+  const fs::path out = dir_ / "nc";
+  const std::string text = replace(kFlight, "harmonics: 4}", "harmonics: 4, max_iterations: 1, continuation: false}");
+  const Output r = rota("trim " + write("nc.yaml", text) + " -o '" + out.string() + "'");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("no coupled trim"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+}
+
+}  // namespace

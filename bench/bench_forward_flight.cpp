@@ -69,11 +69,26 @@ analysis::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6) {
   return o;
 }
 
-const analysis::ForwardFlightResult& trimmed(bool axial_dofs) {
-  static const analysis::ForwardFlightResult r[2] = {
-      analysis::solve_forward_flight(composite_case(), propulsive(), options(false)),
-      analysis::solve_forward_flight(composite_case(), propulsive(), options(true))};
-  return r[axial_dofs ? 1 : 0];
+const analysis::ForwardFlightResult& trimmed() {
+  static const analysis::ForwardFlightResult r =
+      analysis::solve_forward_flight(composite_case(), propulsive(), options(true));
+  return r;
+}
+
+// The 8 modes alone (axial_dofs = false) about the trim's reference state. (A propulsive trim on
+// this basis does not converge for this blade: the spurious tension of the linear foreshortening;
+// the response at given controls does, and it is the same problem for both methods.)
+const rotor::ModalBlade& modes_only_blade() {
+  static const rotor::ModalBlade b = [] {
+    const analysis::ForwardFlightResult& t = trimmed();
+    beam::BladeModel model = t.blade->model();
+    model.set_pitch({t.rigid_start.collective, 0.0, 0.0});
+    rotor::ModalBasisOptions bo;
+    bo.modes = 8;
+    bo.axial_dofs = false;
+    return rotor::ModalBlade(model, rotor::build_modal_basis(model, t.blade->basis().q_ref, bo));
+  }();
+  return b;
 }
 
 void BM_trim(benchmark::State& state) {
@@ -92,7 +107,7 @@ void BM_trim(benchmark::State& state) {
 }
 
 void BM_floquet(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed(true);
+  const analysis::ForwardFlightResult& t = trimmed();
   rotor::ModalBlade blade = *t.blade;
   analysis::FloquetOptions o;
   o.coefficient_samples = 24;
@@ -131,12 +146,13 @@ struct BalanceRun {
 
 // The balance at the controls of the trim (only the inflow, from momentum, as trim variable).
 BalanceRun balance(rotor::ModalBlade& blade, int harmonics, double tolerance = 1e-9) {
-  const analysis::ForwardFlightResult& t = trimmed(false);
+  const analysis::ForwardFlightResult& t = trimmed();
   rotor::FlightCondition fc = t.condition;
   fc.trim = rotor::TrimKind::controls;
   fc.given = t.controls;
   fc.shaft_angle = t.controls.shaft_angle;
   analysis::ForwardFlightOptions o = options(false, harmonics);
+  o.continuation = false;
   o.tolerance = tolerance;
   const int nb = composite_case().rotor.blades;
   const analysis::HarmonicBalance hb(blade.modes(), harmonics, analysis::default_azimuths(harmonics, nb), nb);
@@ -154,8 +170,8 @@ double seconds(std::chrono::steady_clock::time_point a) {
 }
 
 void BM_hb_vs_time_marching(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed(false);
-  rotor::ModalBlade blade = *t.blade;
+  const analysis::ForwardFlightResult& t = trimmed();
+  rotor::ModalBlade blade = modes_only_blade();
   const BalanceRun ref = balance(blade, 12, 1e-11);
   const Eigen::Matrix<double, 12, 1> r4 = four_per_rev(ref.hub);
   double t_hb = 0.0, t_tm = 0.0, e_hb = 0.0, e_tm = 0.0, tol_tm = 0.0;

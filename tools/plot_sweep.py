@@ -9,7 +9,9 @@ Reads DIR/sweep.csv and DIR/result.json written by `rota sweep -o DIR`
   DIR/sweep_imag.png   imaginary part (frequency per rev) against the parameter;
   DIR/root_locus.png   imaginary against real part, a few points labelled with the parameter;
 and otherwise
-  DIR/sweep_scalars.png  each scalar result against the parameter, one panel each.
+  DIR/sweep_scalars.png  each scalar result against the parameter, one panel each (also beside
+                         the eigenvalue plots when the analysis has both, e.g. trim and hub
+                         loads against the advance ratio).
 Failed points are marked by dotted vertical lines. Exits with status 2 and a one-line message
 on a missing or malformed file.
 """
@@ -155,13 +157,16 @@ def main(argv):
     title = f"{analysis} sweep of {param}" if analysis else f"sweep of {param}"
     if not branches:
         return plot_scalars(directory, values, ok, scalars, param, title)
-    return [
+    out = [
         plot_against_parameter(directory, "sweep_real.png", "real", "real part of the eigenvalue [per rev]",
                                values, ok, branches, param, title),
         plot_against_parameter(directory, "sweep_imag.png", "imag", "imaginary part (frequency) [per rev]",
                                values, ok, branches, param, title),
         plot_root_locus(directory, values, branches, param, title),
     ]
+    if scalars:  # e.g. the trim variables and hub loads of a forward-flight sweep
+        out.append(plot_scalars(directory, values, ok, scalars, param, title)[0])
+    return out
 
 
 if __name__ == "__main__":

@@ -107,6 +107,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   Eigen::PartialPivLU<Eigen::MatrixXd> lu, lu_axial;
   bool have_jacobian = false;
   double contraction = 1.0;  // sqrt(merit after / before) of the last step
+  bool kept_last = false, polished = false;  // the last step with a kept Jacobian; the polish step done
   for (int it = 0;; ++it) {
     const double rb = s.hb.residual.cwiseAbs().maxCoeff() / forcing;
     const double rt = nt ? s.trim.cwiseAbs().maxCoeff() : 0.0;
@@ -117,17 +118,27 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     if (o.progress)
       o.progress(fmt::format("  mu {:.3f}  iteration {:2d}  |f| {:.2e}  |trim| {:.2e}  theta0 {:.3f} deg", mu, it, rb,
                              rt, u.collective / kDeg));
-    if (rb <= o.tolerance && rt <= o.tolerance) {
+    // Converged. After a step with a kept Jacobian (linear convergence: the residual lands just
+    // under the tolerance, where a fresh Newton step lands far below it) one more such step
+    // polishes the solution to the accuracy of Newton's method, when it lowers the merit.
+    const bool met = rb <= o.tolerance && rt <= o.tolerance;
+    if (met && (!kept_last || polished || it >= o.max_iterations)) {
       out.iterations = it;
       break;
     }
+    polished = met;  // this step is the polish step
     if (it >= o.max_iterations)
       throw ConvergenceError(fmt::format(
           "forward flight at mu = {:.3f}: no coupled trim after {} Newton iterations (|f| {:.2e}, |trim| {:.2e}); "
           "try more harmonics or modes, a lower advance ratio, or check that the trim targets can be reached",
           mu, it, rb, rt));
     const double m0 = merit(s);
+    bool stop = false;
     for (bool fresh = !have_jacobian || contraction > kReuse;; fresh = true) {
+      if (fresh && polished) {  // the polish step did not lower the merit: converged as it was
+        stop = true;
+        break;
+      }
       if (fresh) {
         // Jacobian: blade-blade exact (AD); blade-trim and trim-trim by forward differences in
         // the controls from the current state (they enter through the blade frame's geometry);
@@ -203,6 +214,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
           Y = Yt;
           u = ut;
           s = std::move(st);  // without derivatives: computed when the next step needs them
+          kept_last = !fresh;
           taken = true;
           break;
         }
@@ -211,6 +223,10 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
         step *= 0.5;
       }
       if (taken) break;
+    }
+    if (stop) {
+      out.iterations = it;
+      break;
     }
   }
   out.last = s.hb;

@@ -9,12 +9,14 @@
 //    balance on two threads;
 //  - floquet/threads:T: the Floquet exponents about that trimmed response, 24 coefficient samples
 //    (the CLI's default), automatic RK4 steps;
-//  - hb_vs_time_marching: the response at fixed (trimmed) controls on one basis, 8 modes without
-//    the axial dofs (an explicit RK4 march cannot resolve their hundreds per rev: axial_dofs =
-//    false for both methods), by the harmonic balance (6 harmonics, Newton from zero response,
-//    the inflow from momentum) and by time marching from rest (RK4 at the automatic steps, the
-//    periodicity tolerance tightened by decades until its 4/rev hub loads are as accurate as the
-//    balance's); the reference is a 12-harmonic balance. Counters: each method's 4/rev error
+//  - hb_vs_time_marching, on examples/forward_flight/soft_inplane_baseline.yaml: the response at
+//    fixed (trimmed) controls on one basis, 8 modes + the axial dofs, by the harmonic balance
+//    (6 harmonics, Newton from zero response, the inflow from momentum) and by time marching from
+//    rest (generalized-alpha, 252 steps per rev, implicit because of the stiff axial dofs; the
+//    periodicity tolerance tightened by decades, each march going on from where the last stopped,
+//    until its 4/rev hub loads are as accurate as the balance's; the time is that of all the
+//    marching); the reference is a 12-harmonic balance. Slow: the lightly damped lag mode takes
+//    hundreds of revolutions to die out (minutes of marching). Counters: each method's 4/rev error
 //    (relative to the 4/rev amplitude), revolutions, times and their ratio.
 // Targets (issue 5, one core): trim under 0.5 s, Floquet under 0.3 s, the balance 20 x faster
 // than marching at the same 4/rev accuracy.
@@ -75,20 +77,27 @@ const analysis::ForwardFlightResult& trimmed() {
   return r;
 }
 
-// The 8 modes alone (axial_dofs = false) about the trim's reference state. (A propulsive trim on
-// this basis does not converge for this blade: the spurious tension of the linear foreshortening;
-// the response at given controls does, and it is the same problem for both methods.)
-const rotor::ModalBlade& modes_only_blade() {
-  static const rotor::ModalBlade b = [] {
-    const analysis::ForwardFlightResult& t = trimmed();
-    beam::BladeModel model = t.blade->model();
-    model.set_pitch({t.rigid_start.collective, 0.0, 0.0});
-    rotor::ModalBasisOptions bo;
-    bo.modes = 8;
-    bo.axial_dofs = false;
-    return rotor::ModalBlade(model, rotor::build_modal_basis(model, t.blade->basis().q_ref, bo));
+// The ratio's case: the soft-in-plane hingeless baseline of examples/forward_flight (its flight
+// block: propulsive, mu = 0.3), trimmed on 8 modes alone (axial_dofs = false). On the composite
+// blade the modes-alone basis has no periodic solution to find (the spurious tension of a linear
+// foreshortening with its EA: neither the trim nor the response at given controls converges).
+struct FlightCase {
+  beam::StructuralCase structure;
+  rotor::FlightCondition condition;
+};
+const FlightCase& soft_case() {
+  static const FlightCase c = [] {
+    const io::Case file =
+        io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/forward_flight/soft_inplane_baseline.yaml");
+    const io::BladeSpec spec = io::required_blade(file);
+    return FlightCase{io::aeroelastic_case(file, spec), *spec.flight.flight};
   }();
-  return b;
+  return c;
+}
+const analysis::ForwardFlightResult& soft_trimmed() {
+  static const analysis::ForwardFlightResult r =
+      analysis::solve_forward_flight(soft_case().structure, soft_case().condition, options(true));
+  return r;
 }
 
 void BM_trim(benchmark::State& state) {
@@ -132,7 +141,7 @@ Eigen::Matrix<double, 12, 1> four_per_rev(const rotor::HubLoads& h) {
 }
 double relative_error(const rotor::HubLoads& h, const Eigen::Matrix<double, 12, 1>& ref) {
   // forces and moments on one scale: the moments over R
-  const double R = composite_case().rotor.radius;
+  const double R = soft_case().structure.rotor.radius;
   Eigen::Matrix<double, 12, 1> w = Eigen::Matrix<double, 12, 1>::Ones();
   w.segment<3>(3).setConstant(1.0 / R), w.segment<3>(9).setConstant(1.0 / R);
   return (four_per_rev(h) - ref).cwiseProduct(w).norm() / ref.cwiseProduct(w).norm();
@@ -146,15 +155,15 @@ struct BalanceRun {
 
 // The balance at the controls of the trim (only the inflow, from momentum, as trim variable).
 BalanceRun balance(rotor::ModalBlade& blade, int harmonics, double tolerance = 1e-9) {
-  const analysis::ForwardFlightResult& t = trimmed();
+  const analysis::ForwardFlightResult& t = soft_trimmed();
   rotor::FlightCondition fc = t.condition;
   fc.trim = rotor::TrimKind::controls;
   fc.given = t.controls;
   fc.shaft_angle = t.controls.shaft_angle;
-  analysis::ForwardFlightOptions o = options(false, harmonics);
+  analysis::ForwardFlightOptions o = options(true, harmonics);
   o.continuation = false;
   o.tolerance = tolerance;
-  const int nb = composite_case().rotor.blades;
+  const int nb = soft_case().structure.rotor.blades;
   const analysis::HarmonicBalance hb(blade.modes(), harmonics, analysis::default_azimuths(harmonics, nb), nb);
   Eigen::VectorXd Y = Eigen::VectorXd::Zero(hb.size());
   BalanceRun r;
@@ -170,8 +179,8 @@ double seconds(std::chrono::steady_clock::time_point a) {
 }
 
 void BM_hb_vs_time_marching(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed();
-  rotor::ModalBlade blade = modes_only_blade();
+  const analysis::ForwardFlightResult& t = soft_trimmed();
+  rotor::ModalBlade blade = *t.blade;
   const BalanceRun ref = balance(blade, 12, 1e-11);
   const Eigen::Matrix<double, 12, 1> r4 = four_per_rev(ref.hub);
   double t_hb = 0.0, t_tm = 0.0, e_hb = 0.0, e_tm = 0.0, tol_tm = 0.0;
@@ -182,22 +191,41 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
     t_hb = seconds(a);
     e_hb = relative_error(b.hub, r4);
     hb_iterations = b.iterations;
+    std::printf("  harmonic balance: %.4f s, %d iterations, 4/rev error %.2e\n", t_hb, hb_iterations, e_hb);
+    std::fflush(stdout);
     // marching at the balance's controls (its momentum inflow), from rest, until a revolution
-    // repeats the last to the tolerance; tolerances by decades until as accurate as the balance
-    a = std::chrono::steady_clock::now();
-    for (double tol = 1e-3; tol >= 1e-11; tol *= 0.1) {
+    // repeats the last to the tolerance; while its 4/rev loads are less accurate than the
+    // balance's, the march goes on (from where it stopped) to a tolerance ten times tighter
+    t_tm = 0.0, revolutions = 0;
+    rotor::FourierSeries from;
+    double e_last = INFINITY;
+    for (double tol = 1e-3; tol >= 1e-12; tol *= 0.1) {
       analysis::TimeMarchingOptions to;
-      to.harmonics = 6;
-      to.load_samples = analysis::default_azimuths(6, composite_case().rotor.blades);
+      to.harmonics = 12;  // the state handed on to the next, tighter march
+      to.load_samples = analysis::default_azimuths(6, soft_case().structure.rotor.blades);
       to.tolerance = tol;
       to.max_revolutions = 2000;
-      const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
-          blade, b.controls, t.condition.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
-      e_tm = relative_error(rotor::hub_loads(tm.root, composite_case().rotor.blades, 8), r4);
-      revolutions = tm.revolutions, tol_tm = tol;
+      to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs are coordinates
+      to.steps_per_rev = 252;
+      a = std::chrono::steady_clock::now();
+      const analysis::TimeMarchingResult tm =
+          revolutions == 0 ? analysis::march_to_periodic(blade, b.controls, t.condition.advance_ratio,
+                                                         Eigen::VectorXd::Zero(blade.modes()), to)
+                           : analysis::march_to_periodic(blade, b.controls, t.condition.advance_ratio, from, to);
+      t_tm += seconds(a);
+      from = tm.response;
+      e_tm = relative_error(rotor::hub_loads(tm.root, soft_case().structure.rotor.blades, 8), r4);
+      revolutions += tm.revolutions, tol_tm = tol;
+      std::printf("  time marching to tolerance %.0e: %d revolutions in all, %.2f s in all, 4/rev error %.2e\n", tol,
+                  revolutions, t_tm, e_tm);
+      std::fflush(stdout);
       if (e_tm <= e_hb) break;
+      if (std::abs(e_tm - e_last) < 0.01 * e_last) {  // a tighter periodicity no longer changes the loads
+        std::printf("  time marching: the 4/rev loads settled %.2e away from the balance's; stopped\n", e_tm);
+        break;
+      }
+      e_last = e_tm;
     }
-    t_tm = seconds(a);
     state.SetIterationTime(t_hb + t_tm);
   }
   state.counters["hb_s"] = t_hb;
@@ -208,7 +236,7 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
   state.counters["tm_tolerance"] = tol_tm;
   state.counters["tm_4p_error"] = e_tm;
   state.counters["tm_over_hb"] = t_tm / t_hb;
-  std::printf("hb vs time marching (8 modes, axial_dofs = false): hb %.4f s (4/rev error %.2e), time marching %.3f s "
+  std::printf("hb vs time marching (soft-in-plane baseline, 8 modes + axial dofs, generalized-alpha 252 steps/rev): hb %.4f s (4/rev error %.2e), time marching %.3f s "
               "(%d revolutions, tolerance %.0e, 4/rev error %.2e): ratio %.1f\n",
               t_hb, e_hb, t_tm, revolutions, tol_tm, e_tm, t_tm / t_hb);
 }

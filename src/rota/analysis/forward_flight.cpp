@@ -99,13 +99,30 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     return std::pow(st.hb.residual.norm() / forcing, 2) + std::pow(st.trim.norm() / 1e-3, 2);
   };
   // The Jacobian and its factors are kept from one iteration to the next while the iteration
-  // converges fast (a modified Newton step): when the last step reduced the merit's square root
-  // by kReuse or more, the Jacobian it was taken with is still that close to the current one.
-  // A step with a kept Jacobian that does not reduce the merit is not taken: the Jacobian is
-  // recomputed there and the step repeated.
-  constexpr double kReuse = 1e-2;
+  // converges (a modified Newton step, its inverse updated by Broyden's rule): as long as the last
+  // step reduced the merit's square root by kReuse or more. A step with a kept Jacobian that does
+  // not reduce the merit is not taken: the Jacobian is recomputed there and the step repeated.
+  // (A fresh Jacobian costs 3 x coordinates derivative directions at every azimuth, a kept one
+  // only the plain evaluations of the step.)
+  constexpr double kReuse = 0.3;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu, lu_axial;
   bool have_jacobian = false;
+  // Between Jacobians the kept one's inverse is updated by Broyden's (good) rank-one updates,
+  // H = J^-1 + sum a_j b_j^T, from the steps taken and the residual changes they made (faster
+  // than the plain chord steps: on the composite blade at mu = 0.3, one Jacobian and ~11 steps
+  // instead of three Jacobians and 4 steps).
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> updates;
+  auto apply_inverse = [&](const Eigen::VectorXd& r) {
+    Eigen::VectorXd x = lu.solve(r);
+    for (const auto& [a, b] : updates) x += a * b.dot(r);
+    return x;
+  };
+  auto trim_vector = [&](const rotor::Controls& uu) {
+    const TrimVector t = to_vector(uu);
+    Eigen::VectorXd v(nt);
+    for (int k = 0; k < nt; ++k) v(k) = t(unknowns[k]);
+    return v;
+  };
   double contraction = 1.0;  // sqrt(merit after / before) of the last step
   bool kept_last = false, polished = false;  // the last step with a kept Jacobian; the polish step done
   for (int it = 0;; ++it) {
@@ -122,7 +139,8 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     // under the tolerance, where a fresh Newton step lands far below it) one more such step
     // polishes the solution to the accuracy of Newton's method, when it lowers the merit.
     const bool met = rb <= o.tolerance && rt <= o.tolerance;
-    if (met && (!kept_last || polished || it >= o.max_iterations)) {
+    const bool deep = rb <= 1e-2 * o.tolerance && rt <= 1e-2 * o.tolerance;
+    if (met && (!kept_last || polished || deep || it >= o.max_iterations)) {
       out.iterations = it;
       break;
     }
@@ -172,6 +190,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
           }
         }
         lu.compute(J);
+        updates.clear();
         // The axial coordinates' correction: the Newton step is linear, but the foreshortening
         // of a flap change is quadratic and stiff (EA), so after each step the axial equations
         // are re-solved with the rest held (chord iterations on the axial block of the Jacobian).
@@ -185,13 +204,18 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       }
       Eigen::VectorXd rhs(N + nt);
       rhs << s.hb.residual, s.trim;
-      const Eigen::VectorXd dx = -lu.solve(rhs);
+      const Eigen::VectorXd dx = -apply_inverse(rhs);
       if (!finite(dx))
         throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: singular coupled Jacobian", mu));
       auto axial_correction = [&](Eigen::VectorXd& Yt, const rotor::Controls& ut, State& st) {
-        for (int k = 0; k < 3 && !axial.empty(); ++k) {
+        // up to 3 corrections after a step with a fresh Jacobian, 1 after a (small) modified step
+        for (int k = 0; k < (fresh ? 3 : 1) && !axial.empty(); ++k) {
           Eigen::VectorXd ra(axial.size());
           for (std::size_t a = 0; a < axial.size(); ++a) ra(a) = st.hb.residual(axial[a]);
+          // done when the axial equations no longer dominate the residual
+          if (ra.cwiseAbs().maxCoeff() <= st.hb.residual.cwiseAbs().maxCoeff() * 0.999 ||
+              ra.cwiseAbs().maxCoeff() <= 1e-3 * o.tolerance * forcing)
+            break;
           const Eigen::VectorXd d = lu_axial.solve(ra);
           for (std::size_t a = 0; a < axial.size(); ++a) Yt(axial[a]) -= d(a);
           st = evaluate(Yt, ut, false);
@@ -211,6 +235,18 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
         if (!fresh && !(ok && merit(st) < m0)) break;  // a kept Jacobian: recompute it instead
         if ((ok && merit(st) < m0) || (ok && ls >= 6)) {
           contraction = std::sqrt(merit(st) / m0);
+          {  // the secant of this step: x = (Y, trim variables), F = (f, trim equations)
+            Eigen::VectorXd sx(N + nt), dF(N + nt);
+            sx << Yt - Y, trim_vector(ut) - trim_vector(u);
+            dF << st.hb.residual - s.hb.residual, st.trim - s.trim;
+            const Eigen::VectorXd Hy = apply_inverse(dF);
+            const double d = sx.dot(Hy);
+            if (std::abs(d) > 1e-12 * sx.norm() * Hy.norm()) {
+              Eigen::VectorXd b = lu.transpose().solve(sx);
+              for (const auto& [a0, b0] : updates) b += b0 * a0.dot(sx);
+              updates.emplace_back((sx - Hy) / d, std::move(b));
+            }
+          }
           Y = Yt;
           u = ut;
           s = std::move(st);  // without derivatives: computed when the next step needs them

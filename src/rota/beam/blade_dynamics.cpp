@@ -11,8 +11,11 @@
 namespace rota::beam {
 namespace {
 
-constexpr int kChunk = 8;  // derivative directions per pass
-using DualC = Dual<double, kChunk>;
+// Derivative directions per pass: an element's directions are split into passes of these
+// sizes (the cost of a pass grows with its size plus one for the value; passes of more than ~12
+// directions run slower per direction). 8 + 8 + 8 = 24 directions (modes alone) take 12 + 12,
+// 33 (8 modes and an element's 3 axial dofs, each in q, q_dot, q_ddot) 11 + 11 + 11.
+constexpr std::array<int, 3> kPassSizes = {8, 11, 12};
 
 template <typename T>
 Vec3<T> cross_t(const Vec3<T>& a, const Vec3<T>& b) {
@@ -158,6 +161,19 @@ MotionEvaluation BladeModel::evaluate_motion(const Eigen::VectorXd& q, const Eig
   const AirContext air = air_context(true);
   std::vector<int> dirs;
   dirs.reserve(nd);
+  // plan[n]: the size of the first pass for n directions, by the least cost: a pass of K costs
+  // K + 2 (the derivatives, the value, the seeding and scatter)
+  std::vector<int> plan(nd + 1, kPassSizes[0]);
+  {
+    std::vector<double> cost(nd + 1, 0.0);
+    for (int n = 1; n <= nd; ++n) {
+      cost[n] = 1e300;
+      for (int K : kPassSizes) {
+        const double c = K + 2.0 + cost[std::max(0, n - K)];
+        if (c < cost[n]) cost[n] = c, plan[n] = K;
+      }
+    }
+  }
   for (const Element& e : elements_) {
     dirs.clear();
     for (int j = 0; j < nd; ++j)
@@ -169,24 +185,32 @@ MotionEvaluation BladeModel::evaluate_motion(const Eigen::VectorXd& q, const Eig
         }
       }
     const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
-    for (int c0 = 0; c0 < int(dirs.size()); c0 += kChunk) {
-      const int nc = std::min(kChunk, int(dirs.size()) - c0);
-      std::array<DualC, kElementDofs> x, xd, xdd, r;
+    auto pass = [&]<int K>(std::integral_constant<int, K>, int c0) {
+      using D = Dual<double, K>;
+      const int nc = std::min(K, int(dirs.size()) - c0);
+      std::array<D, kElementDofs> x, xd, xdd, r;
       for (int i = 0; i < kElementDofs; ++i) {
         const int k = e.full[i];
-        x[i] = DualC(Q(k)), xd[i] = DualC(Qd(k)), xdd[i] = DualC(Qdd(k));
+        x[i] = D(Q(k)), xd[i] = D(Qd(k)), xdd[i] = D(Qdd(k));
         for (int c = 0; c < nc; ++c) {
           const int j = dirs[c0 + c];
           x[i].d[c] = Dq(k, j), xd[i].d[c] = Dqd(k, j), xdd[i].d[c] = Dqdd(k, j);
         }
       }
-      std::array<DualC, 6> re;
+      std::array<D, 6> re;
       element_motion(e, om, load_factor_, air, x, xd, xdd, r, re);
       for (int c = 0; c < nc; ++c) {
         const int j = dirs[c0 + c];
         for (int i = 0; i < kElementDofs; ++i) Rd(e.full[i], j) += r[i].d[c];
         for (int r6 = 0; r6 < 6; ++r6) out.d_root(r6, j) += re[r6].d[c];
       }
+    };
+    for (int c0 = 0; c0 < int(dirs.size());) {
+      const int K = plan[dirs.size() - c0];
+      if (K == kPassSizes[0]) pass(std::integral_constant<int, kPassSizes[0]>{}, c0);
+      else if (K == kPassSizes[1]) pass(std::integral_constant<int, kPassSizes[1]>{}, c0);
+      else pass(std::integral_constant<int, kPassSizes[2]>{}, c0);
+      c0 += K;
     }
   }
   for (int j = 0; j < nd; ++j) {

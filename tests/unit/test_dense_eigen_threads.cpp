@@ -1,6 +1,6 @@
-// The nonsymmetric eigensolver runs without the BLAS lock (core/blas_lock.hpp): concurrent calls
-// on several threads must give the serial results bit for bit (hover sweeps solve their points'
-// eigenproblems in parallel).
+// The nonsymmetric eigensolver called from several threads at once (hover sweeps solve their
+// points' eigenproblems in parallel) must give the serial results bit for bit; it serializes on
+// the BLAS lock (core/blas_lock.hpp), which this test caught missing on a fresh Debian 12 machine.
 #include <gtest/gtest.h>
 
 #include <random>

@@ -4,12 +4,10 @@
 // running concurrently gave "not positive definite" failures and, worse, silently wrong
 // stiffnesses (tests/unit/test_section_threads.cpp). CHOLMOD's factorizations and solves take it;
 // everything else stays parallel.
-// The nonsymmetric eigensolver (core/dense_eigen.hpp, LAPACK dgeev) does not: Debian 12's
-// libopenblas0-serial (0.3.21, "SINGLE_THREADED") allocates its work buffers under its own lock
-// (blas_memory_alloc spins on a lock word: the USE_LOCKING build of the serial library) and its
-// LAPACK is compiled -frecursive (no static locals), and concurrent dgeev + dgemm calls give the
-// serial results bit for bit (tests/unit/test_dense_eigen_threads.cpp). Taking the lock there
-// limited the 2-thread speed-up of full-system hover sweeps to about 1.65.
+// The nonsymmetric eigensolver (core/dense_eigen.hpp, LAPACK dgeev) takes it too: without it,
+// concurrent calls matched the serial results on one machine but not on a fresh Debian 12
+// install (tests/unit/test_dense_eigen_threads.cpp), whatever OpenBLAS variant apt chose there.
+// It costs the 2-thread speed-up of full-system hover sweeps (about 1.65 instead of 1.9).
 #include <mutex>
 
 namespace rota {

@@ -1,5 +1,9 @@
 #include "rota/core/dense_eigen.hpp"
 
+#include <mutex>
+
+#include "rota/core/blas_lock.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,8 +29,9 @@ NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors, int
   const int ldvr = vectors ? n : 1, one = 1;
   int info = 0, lwork = -1;
   double query = 0;
-  // no BLAS lock: LAPACK's dgeev keeps no state between calls (Debian builds it -frecursive) and
-  // the serial OpenBLAS under it allocates its buffers under its own lock (blas_lock.hpp)
+  // under the process-wide BLAS lock (blas_lock.hpp): lock-free concurrent calls gave results
+  // that differ from the serial ones on a fresh Debian 12 machine
+  const std::lock_guard<std::mutex> guard(blas_lock());
   dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info);
   lwork = std::max(1, int(query));
   if (work.size() < std::size_t(lwork)) work.resize(lwork);

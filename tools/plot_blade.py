@@ -206,8 +206,10 @@ def plot_fan(directory):
 MAX_EIGENVALUES = 12      # lowest-frequency eigenvalues drawn in eigenvalues.png
 
 
-def plot_eigenvalues(directory):
-    path = os.path.join(directory, "eigenvalues.csv")
+def plot_complex_plane(directory, csv_name, png_name, xlabel, title):
+    """The first MAX_EIGENVALUES rows of DIR/csv_name (label, real_per_rev, imag_per_rev) in the
+    complex plane, labelled, the unstable half-plane shaded."""
+    path = os.path.join(directory, csv_name)
     rows = read_table(path, ["label", "real_per_rev", "imag_per_rev"])
     if not rows:
         raise InputError(f"{path} has no eigenvalues")
@@ -225,14 +227,19 @@ def plot_eigenvalues(directory):
         ax.annotate(r["label"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=8)
     ax.set_xlim(left - pad, right + pad)
     ax.set_ylim(0.0, 1.08 * max(max(im), 1e-3))
-    ax.set_xlabel("real part [per rev]  (damping, < 0 stable)")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("imaginary part [per rev]  (frequency)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"Hover eigenvalues, lowest {len(rows)}")
-    out = os.path.join(directory, "eigenvalues.png")
+    ax.set_title(title.format(n=len(rows)))
+    out = os.path.join(directory, png_name)
     save(fig, out)
     return [out]
+
+
+def plot_eigenvalues(directory):
+    return plot_complex_plane(directory, "eigenvalues.csv", "eigenvalues.png",
+                              "real part [per rev]  (damping, < 0 stable)", "Hover eigenvalues, lowest {n}")
 
 
 def plot_hover(directory):
@@ -295,30 +302,9 @@ def plot_hub_loads(directory):
 
 
 def plot_floquet(directory):
-    path = os.path.join(directory, "floquet.csv")
-    rows = read_table(path, ["label", "real_per_rev", "imag_per_rev"])
-    if not rows:
-        raise InputError(f"{path} has no exponents")
-    rows = rows[:MAX_EIGENVALUES]
-    re = [number(r, "real_per_rev", path, line) for line, r in rows]
-    im = [number(r, "imag_per_rev", path, line) for line, r in rows]
-    fig, ax = plt.subplots(figsize=(7.5, 6.0))
-    left, right = min(min(re), 0.0), max(max(re), 0.0)
-    pad = 0.1 * max(right - left, 0.05)
-    ax.axvspan(0.0, right + pad, color="#f4cccc", alpha=0.5, label="unstable (real part > 0)")
-    ax.axvline(0.0, color="0.4", linewidth=0.8)
-    ax.plot(re, im, "o", color="C0")
-    for (line, r), x, y in zip(rows, re, im):
-        ax.annotate(r["label"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=8)
-    ax.set_xlim(left - pad, right + pad)
-    ax.set_xlabel("real part of the characteristic exponent [per rev]  (< 0 stable)")
-    ax.set_ylabel("imaginary part [per rev]  (frequency)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"Floquet characteristic exponents, least damped {len(rows)}")
-    out = os.path.join(directory, "floquet.png")
-    save(fig, out)
-    return [out]
+    return plot_complex_plane(directory, "floquet.csv", "floquet.png",
+                              "real part of the characteristic exponent [per rev]  (< 0 stable)",
+                              "Floquet characteristic exponents, least damped {n}")
 
 
 def plot_flight(directory):

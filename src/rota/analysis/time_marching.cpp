@@ -85,6 +85,23 @@ std::string history_text(const std::vector<double>& h) {
   return s.str();
 }
 
+// The end of a revolution: its periodicity error against the last start recorded; when within
+// the tolerance, the result filled in from the revolution's samples (true).
+bool periodic(TimeMarchingResult& out, const Eigen::VectorXd& x, int rev, std::vector<Eigen::VectorXd>& samples,
+              std::vector<rotor::Load6>& root, const TimeMarchingOptions& o) {
+  const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
+  out.history.push_back(e);
+  out.starts.push_back(x);
+  if (o.progress) o.progress(rev, e);
+  if (e > o.tolerance) return false;
+  out.revolutions = rev;
+  out.periodicity_error = e;
+  out.response = rotor::FourierSeries::fit(samples, o.harmonics);
+  out.samples = std::move(samples);
+  out.root = std::move(root);
+  return true;
+}
+
 // The generalized-alpha method (Chung and Hulbert 1993; see TimeScheme::newmark), N steps per rev;
 // root loads at n azimuths. The equations are met at the intermediate point: accelerations at
 // n + 1 - alpha_m, the rest at n + 1 - alpha_f. rho_inf = 0.5 damps the axial dofs' free
@@ -163,19 +180,7 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
         ++out.evaluations;
       }
     }
-    const Eigen::VectorXd x = state();
-    const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
-    out.history.push_back(e);
-    out.starts.push_back(x);
-    if (o.progress) o.progress(rev, e);
-    if (e <= o.tolerance) {
-      out.revolutions = rev;
-      out.periodicity_error = e;
-      out.response = rotor::FourierSeries::fit(samples, o.harmonics);
-      out.samples = std::move(samples);
-      out.root = std::move(root);
-      return out;
-    }
+    if (periodic(out, state(), rev, samples, root, o)) return out;
   }
   throw ConvergenceError("time marching: no periodic response in " + std::to_string(o.max_revolutions) +
                          " revolutions (tolerance " + history_text({o.tolerance}) +
@@ -235,17 +240,7 @@ TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, dou
         throw ConvergenceError("time marching: the response diverged in revolution " + std::to_string(rev) +
                                "; periodicity error by revolution: " + history_text(out.history));
     }
-    const Eigen::VectorXd x = state();
-    const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
-    out.history.push_back(e);
-    out.starts.push_back(x);
-    if (o.progress) o.progress(rev, e);
-    if (e <= o.tolerance) {
-      out.revolutions = rev;
-      out.periodicity_error = e;
-      out.response = rotor::FourierSeries::fit(samples, o.harmonics);
-      out.samples = std::move(samples);
-      out.root = std::move(root);
+    if (periodic(out, state(), rev, samples, root, o)) {
       out.evaluations = acc.evaluations;
       out.mass_updates = acc.mass_updates;
       return out;

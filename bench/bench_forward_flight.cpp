@@ -18,6 +18,14 @@
 //    marching); the reference is a 12-harmonic balance. Slow: the lightly damped lag mode takes
 //    hundreds of revolutions to die out (minutes of marching). Counters: each method's 4/rev error
 //    (relative to the 4/rev amplitude), revolutions, times and their ratio.
+//  - sensitivity/parameters:P: the derivatives of the trim, C_T, the 4/rev hub loads and the
+//    objective of that trimmed composite blade (the `trim` case above) by the direct method
+//    (flight_sensitivity.hpp) with respect to P parameters of the structure and the flight
+//    (tip sweep, tip anhedral, C_W, f / (pi R^2)): the Jacobian once, then per parameter two
+//    blade models and four balance evaluations. Counters: setup (the Jacobian) and the time per
+//    parameter; the time per additional parameter is the slope between P = 1 and P = 4.
+//  - sensitivity_ply: one ply angle (the top wall's, through the case text and the section
+//    analysis, as `rota trim --sensitivity` does it): the section re-analyses included.
 // Targets (issue 5, one core): trim under 0.5 s, Floquet under 0.3 s, the balance 20 x faster
 // than marching at the same 4/rev accuracy.
 #include <benchmark/benchmark.h>
@@ -25,12 +33,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iterator>
 
+#include "rota/analysis/flight_sensitivity.hpp"
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/forward_flight.hpp"
 #include "rota/analysis/time_marching.hpp"
 #include "rota/io/aero_case.hpp"
 #include "rota/io/blade_case.hpp"
+#include "rota/io/case_edit.hpp"
 
 namespace {
 
@@ -241,8 +254,85 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
               t_hb, e_hb, t_tm, revolutions, tol_tm, e_tm, t_tm / t_hb);
 }
 
+// Parameters of the composite case's design, each a family through the structure or the flight.
+analysis::DesignParameter design_parameter(const std::string& name, double value,
+                                           std::function<void(analysis::DesignPoint&, double)> set) {
+  analysis::DesignParameter p;
+  p.name = name, p.value = value, p.zero_scale = 10.0;
+  p.at = [set](double v) {
+    analysis::DesignPoint d{composite_case(), propulsive()};
+    set(d, v);
+    return d;
+  };
+  return p;
+}
+
+std::vector<analysis::DesignParameter> composite_parameters(int count) {
+  std::vector<analysis::DesignParameter> all = {
+      design_parameter("blade.tip.sweep_deg", 0.0, [](analysis::DesignPoint& d, double v) { d.structure.blade.tip.sweep_deg = v; }),
+      design_parameter("blade.tip.anhedral_deg", 0.0,
+                       [](analysis::DesignPoint& d, double v) { d.structure.blade.tip.anhedral_deg = v; }),
+      design_parameter("flight.weight_coefficient", 0.005,
+                       [](analysis::DesignPoint& d, double v) { d.flight.helicopter.weight_coefficient = v; }),
+      design_parameter("flight.flat_plate_area_ratio", 0.01,
+                       [](analysis::DesignPoint& d, double v) { d.flight.helicopter.flat_plate_area_ratio = v; })};
+  all.resize(count, all.front());
+  return all;
+}
+
+void BM_sensitivity(benchmark::State& state) {
+  const analysis::ForwardFlightResult& t = trimmed();
+  const std::vector<analysis::DesignParameter> ps = composite_parameters(int(state.range(0)));
+  analysis::SensitivityOptions o;
+  o.flight = options(true);
+  analysis::FlightSensitivity s;
+  for (auto _ : state) {
+    s = analysis::flight_sensitivities(t, ps, o);
+    benchmark::DoNotOptimize(s.parameters.back().derivative.objective);
+  }
+  state.counters["setup_s"] = s.setup_seconds;
+  state.counters["per_parameter_s"] = (s.seconds - s.setup_seconds) / double(ps.size());
+  state.counters["dJ_dsweep"] = s.parameters.front().derivative.objective;
+}
+
+void BM_sensitivity_ply(benchmark::State& state) {
+  const analysis::ForwardFlightResult& t = trimmed();
+  const std::string file = std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml";
+  const io::Case c0 = io::load_case(file);
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = "sections.spar.walls.top.0.angle";
+  analysis::DesignParameter p;
+  p.name = path, p.value = io::parameter_value(text, file, path), p.zero_scale = 10.0;
+  p.at = [&](double v) {
+    const io::Case c = io::parse_case(io::with_parameter(text, file, path, v), file);
+    io::BladeSpec spec = io::required_blade(c);
+    spec.blade.elements = 10;
+    beam::StructuralCase s = io::structural_case(c, spec);
+    io::AeroSpec a;
+    a.aero.enabled = true;
+    a.aero.airfoil.lift_slope = 2.0 * M_PI;
+    a.aero.airfoil.drag_coefficient = 0.01;
+    a.solidity = 0.07;
+    a.lock_number = 5.5;
+    io::enable_aero(s, a);
+    return analysis::DesignPoint{s, propulsive()};
+  };
+  analysis::SensitivityOptions o;
+  o.flight = options(true);
+  analysis::FlightSensitivity s;
+  for (auto _ : state) {
+    s = analysis::flight_sensitivities(t, {p}, o);
+    benchmark::DoNotOptimize(s.parameters.back().derivative.objective);
+  }
+  state.counters["per_parameter_s"] = s.parameters.front().seconds;
+  state.counters["dJ_dply_deg"] = s.parameters.front().derivative.objective;
+}
+
 }  // namespace
 
+BENCHMARK(BM_sensitivity)->Arg(1)->Arg(4)->ArgName("parameters")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_sensitivity_ply)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_trim)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_floquet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_hb_vs_time_marching)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -1,6 +1,7 @@
 // `rota trim` and `rota floquet`: forward flight. The coupled trim and periodic response by
 // harmonic balance, the hub loads and the tip response; `floquet` adds the stability about it;
-// `--method time-marching` re-solves the response at the trimmed controls by marching in azimuth.
+// `--method time-marching` re-solves the response at the trimmed controls by marching in azimuth;
+// `--sensitivity PATH` adds the derivatives of the trim and hub loads by case numbers.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -9,12 +10,15 @@
 
 #include "cmd_common.hpp"
 #include "progress.hpp"
+#include "rota/analysis/flight_sensitivity.hpp"
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/forward_flight.hpp"
 #include "rota/analysis/time_marching.hpp"
+#include "rota/io/case_edit.hpp"
 #include "rota/io/flight_output.hpp"
 #include "rota/io/plots.hpp"
 #include "rota/io/section_output.hpp"
+#include "rota/io/sensitivity_output.hpp"
 #include "sweep_analyses.hpp"
 
 namespace rota::app {
@@ -61,6 +65,46 @@ void print_flight(const BladeRun& run, const analysis::ForwardFlightResult& r, c
   std::cout << (fl->stable() ? "\nThe blade is stable.\n" : "\nThe blade is UNSTABLE (a real part > 0).\n");
 }
 
+// A number of the case (or a tied list of them, io/case_edit.hpp) as a design parameter: each
+// value re-reads the whole edited case, so that everything derived from it (a section's
+// stiffness, the Lock number's air density) follows. A bad path throws InputError here.
+analysis::DesignParameter case_parameter(const BladeRun& run, const std::string& spec) {
+  const std::string file = run.c.file;
+  analysis::DesignParameter p;
+  p.name = spec;
+  p.value = io::parameter_value(run.text, file, spec);
+  // degrees (`..._deg`, ply `angle`): where the value is 0 the step is 1e-4 x 10 deg
+  const std::string last = spec.substr(spec.find_last_of('.') + 1);
+  if (last == "angle" || (last.size() > 4 && last.compare(last.size() - 4, 4, "_deg") == 0)) p.zero_scale = 10.0;
+  p.at = [text = run.text, file, spec](double value) {
+    const BladeRun r = parse_blade_run(io::with_parameter(text, file, spec, value), file);
+    return analysis::DesignPoint{io::aeroelastic_case(r.c, r.spec), *r.spec.flight.flight};
+  };
+  return p;
+}
+
+void print_sensitivities(const analysis::FlightSensitivity& s) {
+  std::cout << fmt::format("\nSensitivities ({}; controls in rad, hub loads N_b/rev nondimensional), per unit of "
+                           "each parameter p1, p2, ...:\n",
+                           analysis::sensitivity_method_name(s.method));
+  const std::vector<std::string>& names = analysis::FlightOutputs::names();
+  std::cout << fmt::format("{:>18} {:>14}", "output", "value");
+  for (std::size_t j = 0; j < s.parameters.size(); ++j) std::cout << fmt::format(" {:>14}", fmt::format("d/dp{}", j + 1));
+  std::cout << "\n";
+  const Eigen::VectorXd base = s.baseline.vector();
+  std::vector<Eigen::VectorXd> d;
+  for (const analysis::ParameterSensitivity& p : s.parameters) d.push_back(p.derivative.vector());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::cout << fmt::format("{:>18} {:>14.6e}", names[i], base(Eigen::Index(i)));
+    for (const Eigen::VectorXd& v : d) std::cout << fmt::format(" {:>14.6e}", v(Eigen::Index(i)));
+    std::cout << "\n";
+  }
+  for (std::size_t j = 0; j < s.parameters.size(); ++j) {
+    const analysis::ParameterSensitivity& p = s.parameters[j];
+    std::cout << fmt::format("p{}: {} = {:g} (step {:.3g}, {:.2f} s)\n", j + 1, p.name, p.value, p.step, p.seconds);
+  }
+}
+
 int run_flight(const FlightOptions& o, bool floquet) {
   const auto t0 = std::chrono::steady_clock::now();
   BladeRun run = read_blade_run(o.case_file);
@@ -68,6 +112,9 @@ int run_flight(const FlightOptions& o, bool floquet) {
     throw InputError(SourceLocation{o.case_file, 0, 0},
                      "the case has no `flight` block (advance ratio, helicopter, trim): `rota trim` needs one");
   run.structure = io::aeroelastic_case(run.c, run.spec);
+  std::vector<analysis::DesignParameter> params;  // before the solution: a bad path is reported at once
+  for (const std::string& spec : o.sensitivities) params.push_back(case_parameter(run, spec));
+  analysis::set_flight_threads(o.threads);
   const std::filesystem::path dir = o.out_dir;
   if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
@@ -75,6 +122,16 @@ int run_flight(const FlightOptions& o, bool floquet) {
   fo.progress = [](const std::string& line) { spdlog::info("{}", line); };
   spdlog::info("forward flight: coupled trim and response by harmonic balance");
   analysis::ForwardFlightResult r = analysis::solve_forward_flight(run.structure, *run.spec.flight.flight, fo);
+  std::optional<analysis::FlightSensitivity> sens;
+  if (!params.empty()) {
+    // of the harmonic-balance solution (before a time-marching response replaces it)
+    analysis::SensitivityOptions so;
+    so.method = analysis::sensitivity_method(o.sensitivity_method);
+    so.flight = fo;
+    so.progress = fo.progress;
+    spdlog::info("sensitivities to {} parameters ({})", params.size(), o.sensitivity_method);
+    sens = analysis::flight_sensitivities(r, params, so);
+  }
   std::string method = "harmonic balance";
   if (o.method == "time-marching") {
     // the response again, at the trimmed controls, by marching from the rest state
@@ -110,10 +167,13 @@ int run_flight(const FlightOptions& o, bool floquet) {
   const analysis::FloquetResult* flp = fl ? &*fl : nullptr;
   io::Json body = io::flight_result_json(r, flp);
   body["method"] = method;
+  if (sens) body["sensitivities"] = io::sensitivity_json(*sens);
   const io::Json doc = result_document(floquet ? "floquet" : "trim", run, seconds_since(t0), body);
   if (!o.json) print_flight(run, r, flp, method);
+  if (!o.json && sens) print_sensitivities(*sens);
   if (!o.out_dir.empty()) {
     io::write_flight_csvs(dir, r, flp);
+    if (sens) io::write_sensitivity_csv(dir, *sens);
     io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "flight");
     spdlog::info("results written to {}", dir.string());

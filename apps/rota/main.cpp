@@ -108,9 +108,21 @@ int run(int argc, char** argv) {
     cmd->add_option("--method", fl.method,
                     "periodic response: harmonic-balance (with the trim), or time-marching (at the trimmed controls)")
         ->check(CLI::IsMember({"harmonic-balance", "time-marching"}));
+    cmd->add_option("--threads", fl.threads, "threads for the azimuths of each balance evaluation (default 1)")
+        ->check(CLI::Range(1, 256));
     return cmd;
   };
-  flight_command("trim", "forward flight: coupled trim, periodic response, vibratory hub loads");
+  CLI::App* trim = flight_command("trim", "forward flight: coupled trim, periodic response, vibratory hub loads");
+  trim->add_option("--sensitivity", fl.sensitivities,
+                   "differentiate the trim, C_T, N_b/rev hub loads and objective by this case number (a path as "
+                   "for sweep --param, or a tied list P1,-P2,...); repeatable")
+      ->type_name("PATH")
+      ->allow_extra_args(false);  // one path per --sensitivity, so that CASE may follow
+  trim->add_option("--sensitivity-method", fl.sensitivity_method,
+                   "direct (default; implicit function, the modal basis rebuilt as each design's), direct-fixed-basis "
+                   "(the baseline's basis kept), fixed-basis-fd or rebuilt-basis-fd (central differences of re-solves, "
+                   "for checking)")
+      ->check(CLI::IsMember({"direct", "direct-fixed-basis", "fixed-basis-fd", "rebuilt-basis-fd"}));
   flight_command("floquet", "forward flight: trim and response as `trim`, then Floquet stability");
 
   rota::app::SweepOptions sw;

@@ -18,23 +18,16 @@ constexpr double kDeg = M_PI / 180.0;
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
-// The tip flap deflection (blade frame u3) is linear in the dofs: its value at q_ref and per mode.
-struct TipFlap {
-  double ref = 0.0;
-  Eigen::VectorXd per_mode;
-  double length = 1.0;  // R - e, for the flapping angle
-};
-
-TipFlap tip_flap(const rotor::ModalBlade& b) {
+// The tip flap deflection (blade frame u3) is linear in the dofs: its change per coordinate,
+// divided by R - e (the flapping angle).
+Eigen::VectorXd tip_flap_per_coordinate(const rotor::ModalBlade& b) {
   const beam::BladeModel& m = b.model();
-  TipFlap t;
-  t.ref = m.deflections(b.basis().q_ref).back().u3;
-  t.per_mode.resize(b.modes());
+  Eigen::VectorXd per(b.modes());
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.dofs());
   const double z0 = m.deflections(zero).back().u3;
-  for (int j = 0; j < b.modes(); ++j) t.per_mode(j) = m.deflections(b.basis().shapes.col(j)).back().u3 - z0;
-  t.length = m.input().rotor.radius - m.input().rotor.root_offset;
-  return t;
+  const double length = m.input().rotor.radius - m.input().rotor.root_offset;
+  for (int j = 0; j < b.modes(); ++j) per(j) = (m.deflections(b.basis().shapes.col(j)).back().u3 - z0) / length;
+  return per;
 }
 
 struct Scales {
@@ -52,29 +45,94 @@ Scales coefficient_scales(const beam::BladeModel& m) {
 
 }  // namespace
 
+CoupledEquations::CoupledEquations(rotor::ModalBlade& blade, const rotor::FlightCondition& fc,
+                                   const HarmonicBalance& hb)
+    : blade_(blade), fc_(fc), hb_(hb), unknowns_(trim_unknowns(fc.trim)) {
+  const Scales sc = coefficient_scales(blade.model());
+  force_scale_ = sc.force, moment_scale_ = sc.moment;
+  tip_flap_ = tip_flap_per_coordinate(blade);
+  solidity_ = rotor_parameters(blade.model()).solidity;
+}
+
+CoupledEquations::State CoupledEquations::evaluate(const Eigen::VectorXd& y, const rotor::Controls& u,
+                                                   bool derivatives) const {
+  const int m = hb_.modes();
+  State s;
+  s.hb = hb_.evaluate(blade_, u, fc_.advance_ratio, y, derivatives);
+  s.in.hub_coefficients << s.hb.mean_hub.head<3>() / force_scale_, s.hb.mean_hub.tail<3>() / moment_scale_;
+  s.in.flap_1c = tip_flap_.dot(y.segment(1 * m, m));
+  s.in.flap_1s = tip_flap_.dot(y.segment(2 * m, m));
+  s.in.solidity = solidity_;
+  s.trim = trim_residual(fc_, u, s.in);
+  return s;
+}
+
+Eigen::MatrixXd CoupledEquations::jacobian(const Eigen::VectorXd& Y, const rotor::Controls& u, State& s,
+                                           bool central) const {
+  const int N = hb_.size(), nt = trim_size(), m = hb_.modes();
+  if (s.hb.d_residual.size() == 0) s = evaluate(Y, u, true);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N + nt, N + nt);
+  J.topLeftCorner(N, N) = s.hb.d_residual;
+  if (nt == 0) return J;
+  const Eigen::MatrixXd G = trim_residual_load_gradient(fc_, u, s.in);
+  Eigen::MatrixXd dL(8, N);
+  dL.topRows<3>() = s.hb.d_mean_hub.topRows<3>() / force_scale_;
+  dL.middleRows<3>(3) = s.hb.d_mean_hub.bottomRows<3>() / moment_scale_;
+  dL.row(6).setZero(), dL.row(7).setZero();
+  dL.row(6).segment(1 * m, m) = tip_flap_.transpose();
+  dL.row(7).segment(2 * m, m) = tip_flap_.transpose();
+  J.bottomLeftCorner(nt, N) = G * dL;
+  const TrimVector t0 = to_vector(u);
+  for (int k = 0; k < nt; ++k) {
+    const int v = unknowns_[k];
+    const double h = 1e-6;
+    TrimVector tp = t0, tm = t0;
+    tp(v) += h, tm(v) -= h;
+    if (v == kShaftAngle) {  // the blade does not see the shaft angle (mu is given)
+      J.bottomRows(nt).col(N + k) =
+          (trim_residual(fc_, from_vector(tp), s.in) - trim_residual(fc_, from_vector(tm), s.in)) / (2 * h);
+      continue;
+    }
+    const State sp = evaluate(Y, from_vector(tp), false);
+    if (central) {
+      const State sm = evaluate(Y, from_vector(tm), false);
+      J.topRows(N).col(N + k) = (sp.hb.residual - sm.hb.residual) / (2 * h);
+      J.bottomRows(nt).col(N + k) = (sp.trim - sm.trim) / (2 * h);
+      continue;
+    }
+    J.topRows(N).col(N + k) = (sp.hb.residual - s.hb.residual) / h;
+    J.bottomRows(nt).col(N + k) = (sp.trim - s.trim) / h;
+  }
+  return J;
+}
+
+Eigen::VectorXd CoupledEquations::residual(const State& s) const {
+  Eigen::VectorXd F(size());
+  F << s.hb.residual, s.trim;
+  return F;
+}
+
+Eigen::VectorXd CoupledEquations::trim_vector(const rotor::Controls& u) const {
+  const TrimVector t = to_vector(u);
+  Eigen::VectorXd v(trim_size());
+  for (int k = 0; k < trim_size(); ++k) v(k) = t(unknowns_[k]);
+  return v;
+}
+
+rotor::Controls CoupledEquations::with_trim(const rotor::Controls& u, const Eigen::VectorXd& t) const {
+  TrimVector v = to_vector(u);
+  for (int k = 0; k < trim_size(); ++k) v(unknowns_[k]) = t(k);
+  return from_vector(v);
+}
+
 CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondition& fc, const HarmonicBalance& hb,
                               Eigen::VectorXd& Y, rotor::Controls& u, const ForwardFlightOptions& o) {
-  const std::vector<int> unknowns = trim_unknowns(fc.trim);
-  const int N = hb.size(), nt = int(unknowns.size()), m = hb.modes();
+  const CoupledEquations eq(blade, fc, hb);
+  using State = CoupledEquations::State;
+  const int N = hb.size(), nt = eq.trim_size(), m = hb.modes();
   const double mu = fc.advance_ratio;
-  const Scales sc = coefficient_scales(blade.model());
-  const TipFlap tf = tip_flap(blade);
-  const double sigma = rotor_parameters(blade.model()).solidity;
-
-  struct State {
-    HarmonicBalanceEvaluation hb;
-    TrimInputs in;
-    Eigen::VectorXd trim;
-  };
   auto evaluate = [&](const Eigen::VectorXd& y, const rotor::Controls& uu, bool derivatives) {
-    State s;
-    s.hb = hb.evaluate(blade, uu, mu, y, derivatives);
-    s.in.hub_coefficients << s.hb.mean_hub.head<3>() / sc.force, s.hb.mean_hub.tail<3>() / sc.moment;
-    s.in.flap_1c = tf.per_mode.dot(y.segment(1 * m, m)) / tf.length;
-    s.in.flap_1s = tf.per_mode.dot(y.segment(2 * m, m)) / tf.length;
-    s.in.solidity = sigma;
-    s.trim = trim_residual(fc, uu, s.in);
-    return s;
+    return eq.evaluate(y, uu, derivatives);
   };
 
   // the harmonics of the axial coordinates (after the modes in each harmonic's block)
@@ -117,12 +175,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     for (const auto& [a, b] : updates) x += a * b.dot(r);
     return x;
   };
-  auto trim_vector = [&](const rotor::Controls& uu) {
-    const TrimVector t = to_vector(uu);
-    Eigen::VectorXd v(nt);
-    for (int k = 0; k < nt; ++k) v(k) = t(unknowns[k]);
-    return v;
-  };
+  auto trim_vector = [&](const rotor::Controls& uu) { return eq.trim_vector(uu); };
   double contraction = 1.0;  // sqrt(merit after / before) of the last step
   bool kept_last = false, polished = false;  // the last step with a kept Jacobian; the polish step done
   for (int it = 0;; ++it) {
@@ -158,37 +211,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
         break;
       }
       if (fresh) {
-        // Jacobian: blade-blade exact (AD); blade-trim and trim-trim by forward differences in
-        // the controls from the current state (they enter through the blade frame's geometry);
-        // trim-blade exact (linear in the loads)
-        if (s.hb.d_residual.size() == 0) s = evaluate(Y, u, true);
-        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N + nt, N + nt);
-        J.topLeftCorner(N, N) = s.hb.d_residual;
-        if (nt) {
-          const Eigen::MatrixXd G = trim_residual_load_gradient(fc, u, s.in);
-          Eigen::MatrixXd dL(8, N);
-          dL.topRows<3>() = s.hb.d_mean_hub.topRows<3>() / sc.force;
-          dL.middleRows<3>(3) = s.hb.d_mean_hub.bottomRows<3>() / sc.moment;
-          dL.row(6).setZero(), dL.row(7).setZero();
-          dL.row(6).segment(1 * m, m) = tf.per_mode.transpose() / tf.length;
-          dL.row(7).segment(2 * m, m) = tf.per_mode.transpose() / tf.length;
-          J.bottomLeftCorner(nt, N) = G * dL;
-          const TrimVector t0 = to_vector(u);
-          for (int k = 0; k < nt; ++k) {
-            const int v = unknowns[k];
-            const double h = 1e-6;
-            TrimVector tp = t0, tm = t0;
-            tp(v) += h, tm(v) -= h;
-            if (v == kShaftAngle) {  // the blade does not see the shaft angle (mu is given)
-              J.bottomRows(nt).col(N + k) =
-                  (trim_residual(fc, from_vector(tp), s.in) - trim_residual(fc, from_vector(tm), s.in)) / (2 * h);
-              continue;
-            }
-            const State sp = evaluate(Y, from_vector(tp), false);
-            J.topRows(N).col(N + k) = (sp.hb.residual - s.hb.residual) / h;
-            J.bottomRows(nt).col(N + k) = (sp.trim - s.trim) / h;
-          }
-        }
+        const Eigen::MatrixXd J = eq.jacobian(Y, u, s);
         lu.compute(J);
         updates.clear();
         // The axial coordinates' correction: the Newton step is linear, but the foreshortening
@@ -226,9 +249,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       double step = 1.0;
       for (int ls = 0;; ++ls) {
         Eigen::VectorXd Yt = Y + step * dx.head(N);
-        TrimVector tv = to_vector(u);
-        for (int k = 0; k < nt; ++k) tv(unknowns[k]) += step * dx(N + k);
-        const rotor::Controls ut = from_vector(tv);
+        const rotor::Controls ut = eq.with_trim(u, trim_vector(u) + step * dx.tail(nt));
         State st = evaluate(Yt, ut, false);
         if (finite(st.hb.residual)) axial_correction(Yt, ut, st);
         const bool ok = finite(st.hb.residual) && finite(st.trim);
@@ -271,33 +292,120 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   return out;
 }
 
+FlightReference flight_reference(const beam::StructuralCase& c, const rotor::FlightCondition& fc) {
+  FlightReference ref;
+  ref.rotor = rotor_parameters(beam::BladeModel(c));
+  // the rigid-blade start: linear twist and the pitch offset of its line at the rotor axis
+  const double R = c.rotor.radius, e = c.rotor.root_offset;
+  const double be = beam::pretwist_at(c.blade.pretwist, e).first, bR = beam::pretwist_at(c.blade.pretwist, R).first;
+  RigidTrimInputs& ri = ref.rigid;
+  ri.lift_slope = c.aero.airfoil.lift_slope;
+  ri.solidity = ref.rotor.solidity;
+  ri.lock_number = ref.rotor.lock_number;
+  ri.twist = (bR - be) * R / (R - e);
+  ri.pitch_offset = be - ri.twist * e / R;
+  ref.rigid_start = rigid_trim(fc, ri);
+  return ref;
+}
+
+beam::BladeModel reference_model(const beam::StructuralCase& c, const rotor::Controls& at) {
+  // as solve_hover builds it at a prescribed collective and inflow
+  beam::StructuralCase cc = c;
+  cc.rotor.collective_deg = at.collective / kDeg;
+  beam::BladeModel m(cc);
+  aero::Inflow in;
+  in.inflow_ratio = at.inflow;
+  m.set_inflow(in);
+  return m;
+}
+
+std::shared_ptr<rotor::ModalBlade> reference_blade(const beam::StructuralCase& c, const FlightReference& ref,
+                                                   const rotor::ModalBasisOptions& o) {
+  HoverOptions ho;
+  ho.collective_deg = ref.rigid_start.collective / kDeg;
+  ho.inflow = InflowModel::prescribed;
+  ho.prescribed_inflow = ref.rigid_start.inflow;
+  HoverResult hover = solve_hover(c, ho);
+  rotor::ModalBasis basis = rotor::build_modal_basis(*hover.model, hover.equilibrium.q, o);
+  return std::make_shared<rotor::ModalBlade>(*hover.model, std::move(basis));
+}
+
+void fill_flight_result(ForwardFlightResult& out, const HarmonicBalance& hb, const Eigen::VectorXd& Y,
+                        const rotor::Controls& u, const HarmonicBalanceEvaluation& at, double flap_1c,
+                        double flap_1s) {
+  const rotor::ModalBlade& blade = *out.blade;
+  const beam::StructuralCase& c = blade.model().input();
+  const int nb = c.rotor.blades;
+  const double R = c.rotor.radius;
+  out.controls = u;
+  out.flap_1c = flap_1c, out.flap_1s = flap_1s;
+  out.response = hb.series(Y);
+  const Scales sc = coefficient_scales(blade.model());
+  out.thrust_coefficient = at.mean_hub(2) / sc.force;
+  out.ct_over_sigma = out.thrust_coefficient / out.rotor.solidity;
+  out.hub = rotor::hub_loads(at.root, nb, std::min(out.azimuths / 2, 3 * nb));
+
+  // m0: the blade's mean mass per length, for the nondimensional hub loads
+  double mass = 0.0, length = 0.0;
+  for (const auto& el : blade.model().elements())
+    for (std::size_t g = 0; g < el.points.size(); ++g) {
+      mass += el.weights[g] * el.points[g].section.mass;
+      length += el.weights[g];
+    }
+  out.reference_mass_per_length = mass / length;
+  const double W = blade.omega();
+  out.force_scale = out.reference_mass_per_length * W * W * R * R;
+  out.moment_scale = out.force_scale * R;
+
+  const int ntip = 72;
+  out.tip.clear();
+  for (int i = 0; i < ntip; ++i) {
+    TipSample t;
+    t.psi = 2.0 * M_PI * i / ntip;
+    const beam::NodeDeflection d = blade.model().deflections(blade.physical(out.response.value(t.psi))).back();
+    t.lag = d.u2, t.flap = d.u3, t.twist = d.twist;
+    out.tip.push_back(t);
+  }
+}
+
+namespace {
+
+void record_solution(ForwardFlightResult& out, const CoupledSolution& sol) {
+  out.iterations = sol.iterations;
+  out.residual_history = sol.residual_history;
+  out.trim_residual_history = sol.trim_residual_history;
+}
+
+}  // namespace
+
+ForwardFlightResult solve_forward_flight_from(std::shared_ptr<rotor::ModalBlade> blade,
+                                              const rotor::FlightCondition& fc, const ForwardFlightOptions& o,
+                                              Eigen::VectorXd Y, rotor::Controls u, const rotor::Controls& rigid_start) {
+  ForwardFlightResult out;
+  out.condition = fc;
+  out.rotor = rotor_parameters(blade->model());
+  out.rigid_start = rigid_start;
+  out.blade = std::move(blade);
+  const int nb = out.blade->model().input().rotor.blades;
+  out.harmonics = o.harmonics;
+  out.azimuths = o.azimuths > 0 ? o.azimuths : default_azimuths(o.harmonics, nb);
+  const HarmonicBalance hb(out.blade->modes(), o.harmonics, out.azimuths, nb);
+  const CoupledSolution sol = solve_coupled(*out.blade, fc, hb, Y, u, o);
+  record_solution(out, sol);
+  fill_flight_result(out, hb, Y, u, sol.last, sol.flap_1c, sol.flap_1s);
+  return out;
+}
+
 ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const rotor::FlightCondition& fc,
                                          const ForwardFlightOptions& o) {
   if (!c.aero.enabled) throw ConvergenceError("forward flight needs the blade's aerodynamics (an `aero` block)");
   ForwardFlightResult out;
   out.condition = fc;
-  const beam::BladeModel model0(c);
-  out.rotor = rotor_parameters(model0);
-  // the rigid-blade start: linear twist and the pitch offset of its line at the rotor axis
-  const double R = c.rotor.radius, e = c.rotor.root_offset;
-  const double be = beam::pretwist_at(c.blade.pretwist, e).first, bR = beam::pretwist_at(c.blade.pretwist, R).first;
-  RigidTrimInputs ri;
-  ri.lift_slope = c.aero.airfoil.lift_slope;
-  ri.solidity = out.rotor.solidity;
-  ri.lock_number = out.rotor.lock_number;
-  ri.twist = (bR - be) * R / (R - e);
-  ri.pitch_offset = be - ri.twist * e / R;
-  out.rigid_start = rigid_trim(fc, ri);
+  const FlightReference ref = flight_reference(c, fc);
+  out.rotor = ref.rotor;
+  out.rigid_start = ref.rigid_start;
 
-  // the reference state: the hover equilibrium at the rigid trim's collective and inflow, and the
-  // rotating modes in vacuo about it
-  HoverOptions ho;
-  ho.collective_deg = out.rigid_start.collective / kDeg;
-  ho.inflow = InflowModel::prescribed;
-  ho.prescribed_inflow = out.rigid_start.inflow;
-  HoverResult hover = solve_hover(c, ho);
-  rotor::ModalBasis basis = rotor::build_modal_basis(*hover.model, hover.equilibrium.q, o.basis);
-  out.blade = std::make_shared<rotor::ModalBlade>(*hover.model, std::move(basis));
+  out.blade = reference_blade(c, ref, o.basis);
   rotor::ModalBlade& blade = *out.blade;
 
   const int nb = c.rotor.blades;
@@ -317,44 +425,15 @@ ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const ro
     Y.setZero();
     rotor::FlightCondition f = fc;
     f.advance_ratio = fc.advance_ratio / steps;
-    u = rigid_trim(f, ri);
+    u = rigid_trim(f, ref.rigid);
     for (int k = 1; k <= steps; ++k) {
       f.advance_ratio = fc.advance_ratio * k / steps;
       sol = solve_coupled(blade, f, hb, Y, u, o);
       out.continuation_steps = k;
     }
   }
-  out.controls = u;
-  out.iterations = sol.iterations;
-  out.residual_history = sol.residual_history;
-  out.trim_residual_history = sol.trim_residual_history;
-  out.flap_1c = sol.flap_1c, out.flap_1s = sol.flap_1s;
-  out.response = hb.series(Y);
-  const Scales sc = coefficient_scales(blade.model());
-  out.thrust_coefficient = sol.last.mean_hub(2) / sc.force;
-  out.ct_over_sigma = out.thrust_coefficient / out.rotor.solidity;
-  out.hub = rotor::hub_loads(sol.last.root, nb, std::min(out.azimuths / 2, 3 * nb));
-
-  // m0: the blade's mean mass per length, for the nondimensional hub loads
-  double mass = 0.0, length = 0.0;
-  for (const auto& el : blade.model().elements())
-    for (std::size_t g = 0; g < el.points.size(); ++g) {
-      mass += el.weights[g] * el.points[g].section.mass;
-      length += el.weights[g];
-    }
-  out.reference_mass_per_length = mass / length;
-  const double W = blade.omega();
-  out.force_scale = out.reference_mass_per_length * W * W * R * R;
-  out.moment_scale = out.force_scale * R;
-
-  const int ntip = 72;
-  for (int i = 0; i < ntip; ++i) {
-    TipSample t;
-    t.psi = 2.0 * M_PI * i / ntip;
-    const beam::NodeDeflection d = blade.model().deflections(blade.physical(out.response.value(t.psi))).back();
-    t.lag = d.u2, t.flap = d.u3, t.twist = d.twist;
-    out.tip.push_back(t);
-  }
+  record_solution(out, sol);
+  fill_flight_result(out, hb, Y, u, sol.last, sol.flap_1c, sol.flap_1s);
   return out;
 }
 

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "rota/analysis/harmonic_balance.hpp"
+#include "rota/analysis/rigid_trim.hpp"
 #include "rota/analysis/rotor_parameters.hpp"
+#include "rota/analysis/trim_equations.hpp"
 #include "rota/beam/blade_input.hpp"
 #include "rota/rotor/flight.hpp"
 #include "rota/rotor/hub_loads.hpp"
@@ -53,6 +55,80 @@ struct ForwardFlightResult {
 // Throws ConvergenceError when the coupled trim and response cannot be found.
 ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const rotor::FlightCondition& fc,
                                          const ForwardFlightOptions& o = {});
+
+// The coupled equations of forward flight for one modal blade and flight condition: the unknowns
+// x = (Y, the trim kind's unknowns), the residual F = (harmonic-balance f, trim equations). Used by
+// the Newton solution (solve_coupled) and by the sensitivities (flight_sensitivity.hpp). Everything
+// the equations take from the design is read from the blade: the coefficient scales, the tip flap
+// deflection per mode, the solidity.
+class CoupledEquations {
+ public:
+  CoupledEquations(rotor::ModalBlade& blade, const rotor::FlightCondition& fc, const HarmonicBalance& hb);
+
+  struct State {
+    HarmonicBalanceEvaluation hb;
+    TrimInputs in;
+    Eigen::VectorXd trim;  // the trim equations' residuals
+  };
+  // With derivatives: hb.d_residual and hb.d_mean_hub (the blade-blade and trim-blade blocks).
+  State evaluate(const Eigen::VectorXd& Y, const rotor::Controls& u, bool derivatives) const;
+  // dF/dx at (Y, u), s the state there (its derivatives computed first when it lacks them):
+  // blade-blade exact (AD); blade-trim and trim-trim by forward differences in the controls from
+  // the state (they enter through the blade frame's geometry); trim-blade exact (linear in the loads).
+  // central: central differences for those columns (nt more evaluations; the sensitivities'
+  // accuracy: forward ones are accurate to ~1e-6, enough for Newton's steps).
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& Y, const rotor::Controls& u, State& s, bool central = false) const;
+  // F = (f, trim equations) of a state.
+  Eigen::VectorXd residual(const State& s) const;
+
+  int size() const { return hb_.size() + trim_size(); }  // of x and F
+  int trim_size() const { return int(unknowns_.size()); }
+  const std::vector<int>& unknowns() const { return unknowns_; }  // TrimVariable of each trim unknown
+  Eigen::VectorXd trim_vector(const rotor::Controls& u) const;  // the trim unknowns of u
+  rotor::Controls with_trim(const rotor::Controls& u, const Eigen::VectorXd& t) const;  // u, its unknowns set to t
+  double thrust_coefficient(const State& s) const { return s.in.hub_coefficients(2); }
+  rotor::ModalBlade& blade() const { return blade_; }
+  const HarmonicBalance& balance() const { return hb_; }
+  const rotor::FlightCondition& condition() const { return fc_; }
+
+ private:
+  rotor::ModalBlade& blade_;
+  rotor::FlightCondition fc_;
+  const HarmonicBalance& hb_;
+  std::vector<int> unknowns_;
+  double force_scale_ = 1.0, moment_scale_ = 1.0;  // rho pi R^2 (Omega R)^2 and that times R
+  Eigen::VectorXd tip_flap_;                        // tip flap deflection / (R - e) per coordinate
+  double solidity_ = 0.0;
+};
+
+// The reference of forward flight for a design: the rigid-blade trim it starts from, and the
+// blade model about which the modes are computed (the hover equilibrium's at the rigid trim's
+// collective and inflow; forward flight sets the pitch and the inflow at each azimuth).
+struct FlightReference {
+  RigidTrimInputs rigid;
+  rotor::Controls rigid_start;
+  RotorParameters rotor;
+};
+FlightReference flight_reference(const beam::StructuralCase& c, const rotor::FlightCondition& fc);
+// The blade model of a design set up as the hover reference is (collective and inflow of `at`).
+beam::BladeModel reference_model(const beam::StructuralCase& c, const rotor::Controls& at);
+// The modal blade of forward flight: the hover equilibrium at the reference's rigid collective and
+// inflow, and the rotating modes in vacuo about it.
+std::shared_ptr<rotor::ModalBlade> reference_blade(const beam::StructuralCase& c, const FlightReference& ref,
+                                                   const rotor::ModalBasisOptions& o);
+
+// The forward flight of a given modal blade from a given start: the coupled solution (without
+// continuation) and the result's loads and response. `rigid_start` only fills the result's field.
+// For re-solves of neighbouring designs warm-started from a solution (flight_sensitivity.hpp).
+ForwardFlightResult solve_forward_flight_from(std::shared_ptr<rotor::ModalBlade> blade,
+                                              const rotor::FlightCondition& fc, const ForwardFlightOptions& o,
+                                              Eigen::VectorXd Y, rotor::Controls u, const rotor::Controls& rigid_start);
+
+// The result's response, thrust, hub loads, scales and tip response at the state (Y, u) of its
+// blade (r.blade, r.condition, r.harmonics and r.azimuths set): what solve_forward_flight reports
+// after the coupled solution. `at` is the balance's evaluation there, flap_1c/1s the tip flapping.
+void fill_flight_result(ForwardFlightResult& r, const HarmonicBalance& hb, const Eigen::VectorXd& Y,
+                        const rotor::Controls& u, const HarmonicBalanceEvaluation& at, double flap_1c, double flap_1s);
 
 // The coupled Newton solution for a given modal blade from given controls and harmonics (used by
 // solve_forward_flight and by the continuation); Y and u are updated in place.

@@ -1,0 +1,60 @@
+#include "rota/io/sensitivity_output.hpp"
+
+#include <fmt/format.h>
+
+#include "rota/io/section_output.hpp"
+
+namespace rota::io {
+namespace {
+
+Json named(const analysis::FlightOutputs& o) {
+  const std::vector<std::string>& names = analysis::FlightOutputs::names();
+  const Eigen::VectorXd v = o.vector();
+  Json j;
+  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = v(Eigen::Index(i));
+  return j;
+}
+
+// A CSV field: quoted when the name has a comma (a tied list of paths) or a quote.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+Json sensitivity_json(const analysis::FlightSensitivity& s) {
+  Json params = Json::array();
+  for (const analysis::ParameterSensitivity& p : s.parameters)
+    params.push_back({{"name", p.name},
+                      {"value", p.value},
+                      {"step", p.step},
+                      {"seconds", p.seconds},
+                      {"derivatives", named(p.derivative)}});
+  return {{"method", analysis::sensitivity_method_name(s.method)},
+          {"units",
+           "per unit of the parameter as written in the case; controls (collective, cyclic, shaft angle) in rad, "
+           "inflow ratio, C_T, tip flapping / (R - e); N_b/rev hub loads (fixed frame) over m0 Omega^2 R^2 "
+           "(forces) and m0 Omega^2 R^3 (moments); objective = io::vibration_objective"},
+          {"baseline", named(s.baseline)},
+          {"setup_s", s.setup_seconds},
+          {"wall_time_s", s.seconds},
+          {"parameters", params}};
+}
+
+void write_sensitivity_csv(const std::filesystem::path& dir, const analysis::FlightSensitivity& s) {
+  std::string csv = "parameter,value,step";
+  for (const std::string& n : analysis::FlightOutputs::names()) csv += "," + n;
+  csv += "\n";
+  for (const analysis::ParameterSensitivity& p : s.parameters) {
+    csv += fmt::format("{},{:.12g},{:.6g}", csv_field(p.name), p.value, p.step);
+    const Eigen::VectorXd d = p.derivative.vector();
+    for (Eigen::Index i = 0; i < d.size(); ++i) csv += fmt::format(",{:.9g}", d(i));
+    csv += "\n";
+  }
+  write_file_atomic(dir / "sensitivities.csv", csv);
+}
+
+}  // namespace rota::io

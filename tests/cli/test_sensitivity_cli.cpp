@@ -1,0 +1,89 @@
+// `rota trim --sensitivity`: the derivatives in the JSON document, sensitivities.csv and the
+// table; several parameters, a tied list; a path that is not in the case is an input error at
+// its line and column (exit code 2) before anything is solved.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rota::test;
+
+// A small forward-flight case (the one of test_flight_cli.cpp); line numbers below refer to it.
+const std::string kFlight = R"(rota: 1
+units: SI
+rotor: {blades: 4, radius: 4.91, rpm: 425}
+blade:
+  elements: 5
+  stations: [{r: 0, properties: {EA: 1.0e8, GJ: 44809.3, EI_flap: 74267.6, EI_lag: 225086.0, mass: 6.46, k_m1: 0.0, k_m2: 0.12275}}]
+aero: {solidity: 0.07, lock_number: 5.5}
+flight:
+  advance_ratio: 0.25
+  weight_coefficient: 0.005
+  trim: propulsive
+solution: {modes: 5, harmonics: 4}
+)";
+
+class SensitivityCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rota_sensitivity_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Output rota(const std::string& args) const { return run_rota(args, dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return "'" + p.string() + "'";
+  }
+  fs::path dir_;
+};
+
+TEST_F(SensitivityCli, TrimWritesTheDerivativesOfEachParameter) {
+  const fs::path out = dir_ / "s";
+  const Output o = rota("trim --sensitivity blade.stations.0.properties.EI_flap --sensitivity flight.weight_coefficient " +
+                        write("s.yaml", kFlight) + " --threads 2 --json -o '" + out.string() + "' --no-plots");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  const auto& s = j["sensitivities"];
+  EXPECT_EQ(s["method"], "direct");
+  ASSERT_EQ(s["parameters"].size(), 2u);
+  EXPECT_EQ(s["parameters"][0]["name"], "blade.stations.0.properties.EI_flap");
+  EXPECT_DOUBLE_EQ(s["parameters"][0]["value"].get<double>(), 74267.6);
+  EXPECT_NEAR(s["parameters"][0]["step"].get<double>(), 7.42676, 1e-9);  // 1e-4 of the value
+  for (const char* k : {"collective", "cyclic_cos", "cyclic_sin", "shaft_angle", "inflow", "thrust_coefficient",
+                        "flap_1c", "flap_1s", "Fx_cos", "Mz_sin", "objective"}) {
+    EXPECT_TRUE(s["parameters"][1]["derivatives"].contains(k)) << k;
+    EXPECT_TRUE(s["baseline"].contains(k)) << k;
+  }
+  // the baseline values are the result's own; C_T follows the weight nearly one to one
+  EXPECT_DOUBLE_EQ(s["baseline"]["objective"].get<double>(), j["hub_loads"]["objective"].get<double>());
+  EXPECT_NEAR(s["parameters"][1]["derivatives"]["thrust_coefficient"].get<double>(), 1.0, 0.01);
+  EXPECT_GT(s["parameters"][1]["derivatives"]["collective"].get<double>(), 0.0);
+  const std::string csv = slurp(out / "sensitivities.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).substr(0, 32), "parameter,value,step,collective,");
+  EXPECT_NE(csv.find("\nflight.weight_coefficient,0.005,"), std::string::npos) << csv;
+  // the same run's table
+  const Output t = rota("trim --sensitivity flight.weight_coefficient " + write("t.yaml", kFlight));
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("Sensitivities (direct"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("p1: flight.weight_coefficient = 0.005"), std::string::npos) << t.out;
+}
+
+TEST_F(SensitivityCli, APathNotInTheCaseIsAnInputErrorAtItsLine) {
+  const Output r = rota("trim --sensitivity blade.stations.0.properties.EI_flop " + write("bad.yaml", kFlight));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:6:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("EI_flop"), std::string::npos) << r.err;
+  const Output m = rota("trim --sensitivity flight.weight_coefficient --sensitivity-method secant " + write("m.yaml", kFlight));
+  EXPECT_EQ(m.code, 2) << m.err;
+}
+
+}  // namespace

@@ -117,7 +117,9 @@ int run(int argc, char** argv) {
   bool sweep_no_plots = false;
   CLI::App* sweep = app.add_subcommand("sweep", "one analysis over values of a case parameter, modes followed by MAC");
   sweep->add_option("CASE", sw.case_file, "case file (YAML) with a rotor and a blade")->required();
-  sweep->add_option("--param", sw.param, "the number to vary, a path in the case file: rotor.rpm, blade.stations.0.r, ...")
+  sweep->add_option("--param", sw.param, "the number to vary, a path in the case file: rotor.rpm, blade.stations.0.r, ...; several "
+                    "numbers tied: comma-separated paths, '-' for the opposite sign, '*' for every list item "
+                    "(sections.spar.walls.top.*.angle,-sections.spar.walls.bottom.*.angle)")
       ->required();
   sweep->add_option("--values", sw.values, "N equally spaced values from A to B (N = 1: A alone)")
       ->required()

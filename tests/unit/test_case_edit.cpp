@@ -176,3 +176,37 @@ TEST(CaseEdit, EditedCaseIsValidatedWhole) {
 }
 
 }  // namespace
+
+// A design parameter that is several numbers: `*` for every list item, `-` for the opposite sign
+// (the horizontal-wall ply angle of a box: top +L, bottom -L).
+TEST(CaseEdit, TiedNumbersWithWildcardsAndSigns) {
+  std::string doc = kCase;  // the box with its walls one by one (line 11 on) and a web
+  doc.replace(doc.find("      all:"), doc.find("rotor:") - doc.find("      all:"),
+              "      top: [{material: as4, thickness: 0.005, angle: 0}, {material: as4, thickness: 0.005, angle: 0, repeat: 3}]\n"
+              "      bottom: [{material: as4, thickness: 0.005, angle: 0}, {material: as4, thickness: 0.005, angle: 5}]\n"
+              "      left: [{material: as4, thickness: 0.005, angle: 0}]\n"
+              "      right: [{material: as4, thickness: 0.005, angle: 0}]\n"
+              "    webs:\n"
+              "      - {x2: 0.1, plies: [{material: as4, thickness: 0.005, angle: 1}]}\n");
+  const std::string spec = "sections.cus15.walls.top.*.angle,-sections.cus15.walls.bottom.*.angle";
+  const std::string e = io::with_parameter(doc, "case.yaml", spec, 15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.top.0.angle"), 15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.top.1.angle"), 15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.0.angle"), -15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.1.angle"), -15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.webs.0.plies.0.angle"), 1);  // not named
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", spec), 15);
+  EXPECT_EQ(io::parameter_value(e, "case.yaml", "-" + spec), -15);
+  // only the numbers changed: the same lines, the other keys as written
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), std::count(doc.begin(), doc.end(), '\n'));
+  EXPECT_NE(e.find("thickness: 0.005, angle: -15}]"), std::string::npos) << e;
+  // a `*` that reaches something that is not a number names the item
+  const InputError bad = input_error([&] { io::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.*.repeat"); });
+  EXPECT_NE(bad.message().find("`sections.cus15.walls.top.0` has no key `repeat`"), std::string::npos) << bad.what();
+  const InputError twice = input_error(
+      [&] { io::with_parameter(doc, "case.yaml", "sections.cus15.walls.top.0.angle,sections.cus15.walls.top.*.angle", 1); });
+  EXPECT_EQ(twice.where().line, 11);
+  EXPECT_NE(twice.message().find("two terms of the parameter set this number"), std::string::npos) << twice.what();
+  const InputError empty = input_error([&] { io::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.0.angle,"); });
+  EXPECT_NE(empty.message().find("empty term"), std::string::npos) << empty.what();
+}

@@ -5,6 +5,8 @@
 // the RK4 monodromy converging at fourth order in the steps per revolution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -101,7 +103,8 @@ Eigen::MatrixXd first_order(rotor::ModalBlade& b, const rotor::Controls& u, doub
 //    4096 steps, 8192 evaluations, 14 s: not run here);
 //  - the frequency ambiguity is resolved: Im s within that bound of Im lambda up to 9 /rev (a
 //    wrong integer is an error of 1 /rev), shifts up to 8 needed;
-//  - the averaged system is A itself, and the labels are those of the dominant basis coordinate.
+//  - the averaged system is A itself, and the labels are those of the dominant basis coordinate,
+//    each basis label once.
 TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
   const beam::StructuralCase c = elastic_blade();
   rotor::ModalBlade blade = modal_blade(c, 6);
@@ -136,6 +139,10 @@ TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
       e.vector.head(6).cwiseAbs().maxCoeff(&dominant);
       EXPECT_EQ(e.label, blade.basis().labels[dominant]);
     }
+    std::vector<std::string> named, basis = blade.basis().labels;
+    for (const analysis::FloquetExponent& e : r.exponents) named.push_back(e.label);
+    std::sort(named.begin(), named.end()), std::sort(basis.begin(), basis.end());
+    EXPECT_EQ(named, basis);
     // the highest modes of the basis oscillate at several per rev: the shift was really needed
     int largest = 0;
     for (const auto& e : r.exponents) largest = std::max(largest, std::abs(e.shift));

@@ -59,23 +59,56 @@ NonsymmetricEigen eigen(const Eigen::MatrixXd& A, const char* what) {
   }
 }
 
-// The averaged mode a Floquet eigenvector w belongs to: w in the averaged system's eigenvector
-// basis, c = V^-1 w (at mu = 0, c is a unit vector: the identification is exact), the largest
-// |c_k|. Where other modes come close (half the largest share or more: strongly periodic systems
-// mix them) the one whose frequency matches the principal Floquet frequency modulo 1 best wins.
+// The averaged mode a Floquet exponent belongs to. Its eigenvector w in the averaged system's
+// eigenvector basis, c = V^-1 w (at mu = 0 a unit vector: the identification is exact); of the
+// modes with a fair share of it (a quarter of the largest |c_k| or more: strongly periodic
+// systems mix them), the one nearest to the principal exponent s0 in the complex plane with the
+// frequency taken modulo 1 (the Floquet exponent is only known so), |Re| + |Im mod 1|: the
+// periodic terms move an exponent a little from its averaged eigenvalue, not to another mode's.
 int matching_mode(const Eigen::PartialPivLU<Eigen::MatrixXcd>& V, const Eigen::VectorXcd& values,
-                  const Eigen::VectorXcd& w, double principal_frequency) {
+                  const Eigen::VectorXcd& w, std::complex<double> s0) {
   const Eigen::VectorXd c = V.solve(w).cwiseAbs();
   const double top = c.maxCoeff();
-  auto mod1 = [](double x) { return std::abs(x - std::round(x)); };
+  auto distance = [&](int k) {
+    const double d = values(k).imag() - s0.imag();
+    return std::abs(values(k).real() - s0.real()) + std::abs(d - std::round(d));
+  };
   int best = -1;
   for (int k = 0; k < int(c.size()); ++k) {
-    if (!(c(k) >= 0.5 * top)) continue;
-    if (best < 0 || mod1(values(k).imag() - principal_frequency) < mod1(values(best).imag() - principal_frequency))
-      best = k;
+    if (!(c(k) >= 0.25 * top)) continue;
+    if (best < 0 || distance(k) < distance(best)) best = k;
   }
   if (best < 0) throw ConvergenceError("floquet: a monodromy eigenvector is not finite");
   return best;
+}
+
+// Labels of the averaged system's modes, one basis label per mode: a mode's share of each basis
+// coordinate is its eigenvector's |displacement| there (relative to its largest), and the labels
+// go out greedily by the largest share, each label to at most two eigenvalues (a complex pair, or
+// the two real roots of an overdamped mode). So that every mode of the basis is named once even
+// where the aerodynamic coupling makes one mode's eigenvector dominated by another's coordinate
+// (the torsion mode of a composite blade whose pitch drives a large flap motion).
+std::vector<std::string> averaged_mode_labels(const NonsymmetricEigen& avg, int m, const std::vector<std::string>& labels) {
+  const int n = int(avg.values.size());
+  struct Share {
+    double share;
+    int mode, coordinate;
+  };
+  std::vector<Share> shares;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd a = avg.vectors.col(k).head(m).cwiseAbs();
+    const double top = a.maxCoeff();
+    for (int j = 0; j < m; ++j) shares.push_back({top > 0.0 ? a(j) / top : 0.0, k, j});
+  }
+  std::stable_sort(shares.begin(), shares.end(), [](const Share& a, const Share& b) { return a.share > b.share; });
+  std::vector<std::string> out(n);
+  std::vector<int> used(m, 0);
+  for (const Share& s : shares) {
+    if (!out[s.mode].empty() || used[s.coordinate] >= 2) continue;
+    out[s.mode] = s.coordinate < int(labels.size()) ? labels[s.coordinate] : std::to_string(s.coordinate + 1);
+    ++used[s.coordinate];
+  }
+  return out;
 }
 
 }  // namespace
@@ -203,7 +236,7 @@ FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls&
   const NonsymmetricEigen avg = eigen(out.averaged_system, "averaged system");
   out.averaged_eigenvalues = avg.values;
   const Eigen::PartialPivLU<Eigen::MatrixXcd> V(avg.vectors);
-  const std::vector<std::string>& labels = blade.basis().labels;
+  const std::vector<std::string> labels = averaged_mode_labels(avg, m, blade.basis().labels);
   const double Om = blade.omega();
 
   out.exponent_sum = 0.0;
@@ -218,7 +251,7 @@ FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls&
     e.multiplier = L;
     const std::complex<double> s0 = std::log(L) / (2.0 * M_PI);  // principal: Im in (-1/2, 1/2]
     e.vector = floq.vectors.col(i);
-    e.averaged_mode = matching_mode(V, avg.values, e.vector, s0.imag());
+    e.averaged_mode = matching_mode(V, avg.values, e.vector, s0);
     e.shift = int(std::lround(avg.values(e.averaged_mode).imag() - s0.imag()));
     e.s = s0 + std::complex<double>(0.0, e.shift);
     if (e.s.imag() < 0.0) {  // the conjugate multiplier's exponent is the one with Im >= 0
@@ -228,9 +261,7 @@ FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls&
     }
     e.frequency_hz = e.s.imag() * Om / (2.0 * M_PI);
     e.damping_ratio = std::abs(e.s) > 0.0 ? -e.s.real() / std::abs(e.s) : 0.0;
-    Eigen::Index dominant;
-    e.vector.head(m).cwiseAbs().maxCoeff(&dominant);
-    e.label = dominant < Eigen::Index(labels.size()) ? labels[dominant] : std::to_string(dominant + 1);
+    e.label = labels[e.averaged_mode];
     out.exponents.push_back(std::move(e));
   }
   std::sort(out.exponents.begin(), out.exponents.end(), [](const FloquetExponent& a, const FloquetExponent& b) {

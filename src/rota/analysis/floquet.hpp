@@ -39,7 +39,7 @@ struct FloquetExponent {
   int shift = 0;                    // the integer j added to the principal Im ln(Lambda) / 2 pi
   double frequency_hz = 0.0;        // Im s Omega / 2 pi
   double damping_ratio = 0.0;       // -Re s / |s|
-  std::string label;                // basis label of the modal coordinate dominating the eigenvector
+  std::string label;                // basis label of its averaged mode (averaged_mode_labels in floquet.cpp)
   int averaged_mode = -1;           // index in FloquetResult::averaged_eigenvalues it was matched to
   Eigen::VectorXcd vector;          // monodromy eigenvector (dy, dy') at psi = 0, unit 2-norm
   // The hover rule (analysis::Eigenvalue::unstable): Re s > 1e-7 |s|.

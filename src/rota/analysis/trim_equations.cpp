@@ -1,5 +1,6 @@
 #include "rota/analysis/trim_equations.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rota::analysis {
@@ -33,9 +34,12 @@ double drag_coefficient(const rotor::FlightCondition& fc, double alpha) {
 
 namespace {
 
-// Shaft axes: x aft, z up along the shaft, tilted forward by alpha. The rotor's mean force F and
-// moment M on the airframe, the weight W (vertical) and the drag D (horizontal, aft) balance:
-//   f1 = F_z - W cos a - D sin a,  f2 = F_x - W sin a + D cos a,
+// Shaft axes: x aft, z up along the shaft, tilted forward by alpha and rolled by phi toward the
+// advancing side. The rotor's mean force F and moment M on the airframe, the weight W (vertical)
+// and the drag D (horizontal, aft) balance:
+//   f1 = F_z - W cos a cos phi - D sin a,  f2 = F_x - W sin a + D cos a,
+//   lateral: F_y + W cos a sin phi = 0, which gives the roll angle phi; with it eliminated,
+//   W cos a cos phi = sqrt((W cos a)^2 - F_y^2) in f1,
 //   f3 = M_y - z_cg F_x + x_cg F_z + (z_d - z_cg) D cos a + (x_d - x_cg) D sin a  (pitch about the c.g.),
 //   f4 = M_x + z_cg F_y                                                         (roll about the c.g.),
 //   f5 = lambda - mu tan a - C_T / (2 sqrt(mu^2 + lambda^2))                    (momentum inflow).
@@ -43,7 +47,18 @@ double inflow_equation(double mu, double alpha, double lambda, double ct) {
   return lambda - mu * std::tan(alpha) - ct / (2.0 * std::sqrt(mu * mu + lambda * lambda));
 }
 
+// The weight's component along the shaft when the rolled helicopter balances the lateral force F_y
+// (W_a = W cos a): W_a cos phi with W_a sin phi = -F_y. A lateral force beyond the weight (never in
+// trim) leaves no vertical component.
+double vertical_weight(double Wa, double Fy) { return std::sqrt(std::max(0.0, Wa * Wa - Fy * Fy)); }
+
 }  // namespace
+
+double lateral_tilt(const rotor::FlightCondition& fc, double shaft_angle, const rotor::Load6& hub_coefficients) {
+  if (fc.trim != rotor::TrimKind::propulsive) return 0.0;
+  const double Wa = fc.helicopter.weight_coefficient * std::cos(shaft_angle);
+  return std::asin(std::clamp(-hub_coefficients(1) / Wa, -1.0, 1.0));
+}
 
 Eigen::VectorXd trim_residual(const rotor::FlightCondition& fc, const rotor::Controls& u, const TrimInputs& in) {
   const rotor::Load6& C = in.hub_coefficients;
@@ -54,7 +69,7 @@ Eigen::VectorXd trim_residual(const rotor::FlightCondition& fc, const rotor::Con
   switch (fc.trim) {
     case rotor::TrimKind::propulsive: {
       Eigen::VectorXd r(5);
-      r << C(2) - W * std::cos(a) - D * std::sin(a), C(0) - W * std::sin(a) + D * std::cos(a),
+      r << C(2) - vertical_weight(W * std::cos(a), C(1)) - D * std::sin(a), C(0) - W * std::sin(a) + D * std::cos(a),
           C(4) - h.z_cg * C(0) + h.x_cg * C(2) + (h.z_drag - h.z_cg) * D * std::cos(a) +
               (h.x_drag - h.x_cg) * D * std::sin(a),
           C(3) + h.z_cg * C(1), f5;
@@ -79,6 +94,10 @@ Eigen::MatrixXd trim_residual_load_gradient(const rotor::FlightCondition& fc, co
     case rotor::TrimKind::propulsive: {
       Eigen::MatrixXd G = Eigen::MatrixXd::Zero(5, 8);
       G(0, 2) = 1.0;
+      {  // d f1 / d F_y: through the roll angle
+        const double Wa = h.weight_coefficient * std::cos(u.shaft_angle), v = vertical_weight(Wa, in.hub_coefficients(1));
+        G(0, 1) = v > 0.0 ? in.hub_coefficients(1) / v : 0.0;
+      }
       G(1, 0) = 1.0;
       G(2, 4) = 1.0, G(2, 0) = -h.z_cg, G(2, 2) = h.x_cg;
       G(3, 3) = 1.0, G(3, 1) = h.z_cg;

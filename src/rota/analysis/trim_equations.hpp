@@ -33,6 +33,12 @@ Eigen::VectorXd trim_residual(const rotor::FlightCondition& fc, const rotor::Con
 Eigen::MatrixXd trim_residual_load_gradient(const rotor::FlightCondition& fc, const rotor::Controls& u,
                                             const TrimInputs& in);
 
+// The roll angle phi of the helicopter (rad, > 0 toward the advancing side, about the shaft-normal
+// x axis) at which the weight balances the rotor's lateral force, W cos(alpha) sin(phi) = -C_Fy: the
+// lateral force equation of the propulsive trim, solved in closed form (the rotor's airloads do not
+// depend on phi: the helicopter rolls about its flight path). 0 for the other kinds of trim.
+double lateral_tilt(const rotor::FlightCondition& fc, double shaft_angle, const rotor::Load6& hub_coefficients);
+
 // The fuselage drag coefficient D / (rho pi R^2 (Omega R)^2) = (mu / cos alpha)^2 f / (2 pi R^2).
 double drag_coefficient(const rotor::FlightCondition& fc, double shaft_angle);
 

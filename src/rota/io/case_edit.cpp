@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -106,33 +107,100 @@ bool is_number(const YAML::Node& n) {
   return !s.empty() && end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(x);
 }
 
-// The node of the number at `path`, found in `root`.
-YAML::Node find_number(const YAML::Node& root, const std::string& file, const std::string& path) {
-  Walk w{root, "", file, path};
-  for (const std::string& part : split(w)) {
-    if (!w.node.IsMap() && !w.node.IsSequence()) {
-      w.fail(fmt::format("{} is {}, it has no `{}`", w.here(), describe_node(w.node), part));
-    }
-    const YAML::Node next = w.node.IsMap() ? map_child(w, part) : list_item(w, part);
-    w.prefix += (w.prefix.empty() ? "" : ".") + part;
-    w.node.reset(next);  // not `=`: assigning a yaml-cpp node overwrites the node it refers to
+// The nodes of the numbers at `path`, found in `root`: one, or with `*` parts every item of a list
+// (or value of a map) there.
+void find_numbers(const Walk& w, const std::vector<std::string>& parts, std::size_t k, std::vector<YAML::Node>& out) {
+  if (k == parts.size()) {
+    if (!is_number(w.node))
+      w.fail(fmt::format("{}is {}, not a number; a swept parameter must be a number",
+                         w.prefix == w.path ? "" : w.here() + " ", describe_node(w.node)));
+    out.push_back(w.node);
+    return;
   }
-  if (!is_number(w.node)) w.fail(fmt::format("is {}, not a number; a swept parameter must be a number", describe_node(w.node)));
-  return w.node;
+  const std::string& part = parts[k];
+  if (!w.node.IsMap() && !w.node.IsSequence()) {
+    w.fail(fmt::format("{} is {}, it has no `{}`", w.here(), describe_node(w.node), part));
+  }
+  auto descend = [&](const YAML::Node& next, const std::string& name) {
+    Walk d{YAML::Node(), w.prefix + (w.prefix.empty() ? "" : ".") + name, w.file, w.path};
+    d.node.reset(next);  // not `=`: assigning a yaml-cpp node overwrites the node it refers to
+    find_numbers(d, parts, k + 1, out);
+  };
+  if (part == "*") {
+    if (w.node.size() == 0) w.fail(fmt::format("{} is empty: `*` matches nothing", w.here()));
+    std::size_t i = 0;
+    for (const auto& item : w.node) {
+      if (w.node.IsMap()) descend(item.second, item.first.Scalar());
+      else descend(item, std::to_string(i));
+      ++i;
+    }
+    return;
+  }
+  descend(w.node.IsMap() ? map_child(w, part) : list_item(w, part), part);
+}
+
+// One term of a parameter: a path and its sign ("-path": set to minus the value).
+struct Term {
+  std::string path;
+  double sign = 1.0;
+};
+
+std::vector<Term> terms(const std::string& spec, const std::string& file, const YAML::Node& root) {
+  std::vector<Term> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = spec.find(',', start);
+    std::string t = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    Term term;
+    if (!t.empty() && t[0] == '-') term.sign = -1.0, t.erase(0, 1);
+    if (t.empty()) Walk{root, "", file, spec}.fail(std::string("empty term in the parameter; ") + kForm);
+    term.path = t;
+    out.push_back(term);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// Every number a parameter sets, with the sign of its term.
+std::vector<std::pair<YAML::Node, double>> find_parameter(const YAML::Node& root, const std::string& file,
+                                                          const std::string& spec) {
+  std::vector<std::pair<YAML::Node, double>> out;
+  for (const Term& t : terms(spec, file, root)) {
+    Walk w{root, "", file, t.path};
+    std::vector<YAML::Node> nodes;
+    find_numbers(w, split(w), 0, nodes);
+    for (YAML::Node& n : nodes) out.emplace_back(n, t.sign);
+  }
+  return out;
 }
 
 // Shortest text that reads back as exactly `value` ("425", "0.1", "1e-05"), a valid case-file number.
 std::string written(double value) { return fmt::format("{}", value); }
 
-std::string replaced(const std::string& text, const YAML::Node& root, YAML::Node number, double value) {
-  const YAML::Mark mark = number.Mark();
-  const std::string& old = number.Scalar();
-  if (mark.pos >= 0 && text.compare(std::size_t(mark.pos), old.size(), old) == 0) {
-    return text.substr(0, std::size_t(mark.pos)) + written(value) + text.substr(std::size_t(mark.pos) + old.size());
+std::string replaced(const std::string& text, const std::string& file, const std::string& spec, const YAML::Node& root,
+                     std::vector<std::pair<YAML::Node, double>> numbers, double value) {
+  // from the last number in the file to the first, so that the positions still to come stay
+  // valid (an order of indices: sorting the nodes themselves would assign yaml-cpp nodes, which
+  // overwrites what they refer to)
+  std::vector<std::size_t> order(numbers.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto pos = [&](std::size_t i) { return numbers[i].first.Mark().pos; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pos(a) > pos(b); });
+  std::string out = text;
+  bool in_place = true;
+  for (std::size_t k = 0; k < order.size() && in_place; ++k) {
+    const auto& [node, sign] = numbers[order[k]];
+    const int at = node.Mark().pos;
+    if (k > 0 && pos(order[k - 1]) == at)
+      throw InputError(location(node, file), spec + ": two terms of the parameter set this number");
+    in_place = at >= 0 && text.compare(std::size_t(at), node.Scalar().size(), node.Scalar()) == 0;
+    if (in_place) out = out.substr(0, std::size_t(at)) + written(sign * value) + out.substr(std::size_t(at) + node.Scalar().size());
   }
-  // The number's text is not where yaml-cpp marks it (behind an anchor, say): write the whole
+  if (in_place) return out;
+  // A number's text is not where yaml-cpp marks it (behind an anchor, say): write the whole
   // document anew instead. Comments and layout are lost, the content is the same.
-  number = written(value);
+  for (auto& [node, sign] : numbers) node = written(sign * value);
   return YAML::Dump(root) + "\n";
 }
 
@@ -140,14 +208,15 @@ std::string replaced(const std::string& text, const YAML::Node& root, YAML::Node
 
 double parameter_value(const std::string& case_text, const std::string& file, const std::string& path) {
   const YAML::Node root = load(case_text, file);
-  return std::strtod(find_number(root, file, path).Scalar().c_str(), nullptr);
+  const auto numbers = find_parameter(root, file, path);
+  return numbers.front().second * std::strtod(numbers.front().first.Scalar().c_str(), nullptr);
 }
 
 std::string with_parameter(const std::string& case_text, const std::string& file, const std::string& path,
                            double value) {
   if (!std::isfinite(value)) throw std::invalid_argument("with_parameter: the value must be finite");
   const YAML::Node root = load(case_text, file);
-  std::string text = replaced(case_text, root, find_number(root, file, path), value);
+  std::string text = replaced(case_text, file, path, root, find_parameter(root, file, path), value);
   parse_case(text, file);  // the edited case is checked whole, as if read from the file
   return text;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rota/analysis/trim_equations.hpp"
 #include "rota/io/section_output.hpp"
 
 namespace rota::io {
@@ -29,6 +30,16 @@ Json controls_json(const rotor::Controls& u) {
 
 double scale(const analysis::ForwardFlightResult& r, int k) { return k < 3 ? r.force_scale : r.moment_scale; }
 
+// The mean hub loads in trim-coefficient form: by rho pi R^2 (Omega R)^2 and that times R.
+rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r) {
+  const beam::StructuralCase& c = r.blade->model().input();
+  const double R = c.rotor.radius, OR = r.blade->omega() * R;
+  const double force = c.aero.air_density * M_PI * R * R * OR * OR;
+  rotor::Load6 C;
+  C << r.hub.mean.head<3>() / force, r.hub.mean.tail<3>() / (force * R);
+  return C;
+}
+
 }  // namespace
 
 double vibration_objective(const analysis::ForwardFlightResult& r) {
@@ -43,6 +54,8 @@ Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::
   out["advance_ratio"] = r.condition.advance_ratio;
   Json trim = controls_json(r.controls);
   trim["kind"] = trim_kind(r.condition.trim);
+  if (r.condition.trim == rotor::TrimKind::propulsive)
+    trim["lateral_tilt_deg"] = analysis::lateral_tilt(r.condition, r.controls.shaft_angle, hub_coefficients(r)) / kDeg;
   out["trim"] = trim;
   out["rigid_start"] = controls_json(r.rigid_start);
   out["thrust_coefficient"] = r.thrust_coefficient;

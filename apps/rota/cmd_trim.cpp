@@ -14,6 +14,7 @@
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/forward_flight.hpp"
 #include "rota/analysis/time_marching.hpp"
+#include "rota/analysis/trim_equations.hpp"
 #include "rota/io/case_edit.hpp"
 #include "rota/io/flight_output.hpp"
 #include "rota/io/plots.hpp"
@@ -42,6 +43,9 @@ void print_flight(const BladeRun& run, const analysis::ForwardFlightResult& r, c
                            u.collective / kDeg, u.cyclic_cos / kDeg, u.cyclic_sin / kDeg, u.shaft_angle / kDeg, u.inflow);
   std::cout << fmt::format("      C_T {:.5e}, C_T/sigma {:.5f}; tip flapping 1c {:.5f}, 1s {:.5f} rad\n",
                            r.thrust_coefficient, r.ct_over_sigma, r.flap_1c, r.flap_1s);
+  if (r.condition.trim == rotor::TrimKind::propulsive)
+    std::cout << fmt::format("      roll (lateral tilt, advancing side down) {:.4f} deg\n",
+                             analysis::lateral_tilt(r.condition, u.shaft_angle, io::hub_coefficients(r)) / kDeg);
   const int nb = r.hub.blades;
   const rotor::HubLoadHarmonic& h = r.hub.harmonic(nb);
   std::cout << fmt::format("\n{}/rev hub loads (fixed frame; nondimensional by m0 Omega^2 R^2 and m0 Omega^2 R^3, "
@@ -203,7 +207,9 @@ analysis::SweepPoint flight_point(const BladeRun& run, bool floquet) {
   const int m = r.blade->basis().mode_count;
   for (std::size_t i = 0; i < fl.exponents.size() && i < kPrintedExponents; ++i) {
     const analysis::FloquetExponent& e = fl.exponents[i];
-    p.eigen.push_back({e.label, e.s.real(), e.s.imag(), e.damping_ratio, e.vector.head(m)});
+    // followed across the sweep by its averaged mode's shape: smoother in the parameter than the
+    // monodromy eigenvector at psi = 0, which the periodic terms mix
+    p.eigen.push_back({e.label, e.s.real(), e.s.imag(), e.damping_ratio, fl.averaged_vectors.col(e.averaged_mode).head(m)});
   }
   p.scalars.push_back({"stable", fl.stable() ? 1.0 : 0.0});
   return p;

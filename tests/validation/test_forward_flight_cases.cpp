@@ -7,12 +7,18 @@
 // blade's lag mode stays stable.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
 
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/forward_flight.hpp"
 #include "rota/io/blade_case.hpp"
+#include "rota/io/case_edit.hpp"
 #include "rota/io/case_file.hpp"
+#include "rota/io/flight_output.hpp"
 
 using namespace rota;
 
@@ -65,4 +71,81 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
       EXPECT_NEAR(e.s.imag(), 0.73, 0.03);
     }
   EXPECT_TRUE(lag);
+}
+
+// Cases F1-F5 (examples/forward_flight/composite_two_cell_baseline.yaml, the report's Chapter X
+// trends, MODEL.md 11.4): the two-cell composite blade at mu = 0.3, one design change at a time
+// (io::with_parameter, as `rota sweep` makes them). "Sweep and ply angle change the 4/rev hub
+// loads substantially, and ply orientation changes stability":
+//  - 20 deg of tip sweep raises the vibration objective by more than 30 % (shipped results: 58 %)
+//    and, through the flap-torsion coupling it brings, drives the 2F/1T pair unstable (the
+//    sweep-induced coalescence instability of H3 and H6, now in forward flight);
+//  - a horizontal-wall ply angle of 45 deg lowers the objective by more than 10 % (20 %);
+//  - the vertical-wall ply angle moves the lag mode's damping: +15 deg makes 1L unstable, -15 deg
+//    damps it more than the zero-ply blade;
+//  - F5, the report's conclusion (MODEL.md 11.4): ply orientation can remove the sweep-induced
+//    instability: with 20 deg of sweep, a horizontal-wall ply angle of -40 deg makes 2F/1T stable.
+namespace {
+
+struct CompositePoint {
+  analysis::ForwardFlightResult flight;
+  analysis::FloquetResult floquet;
+  double objective = 0.0;
+  // the largest real part of the exponents with one of these labels (-inf if none)
+  double least_damped(std::initializer_list<const char*> labels) const {
+    double s = -std::numeric_limits<double>::infinity();
+    for (const auto& e : floquet.exponents)
+      for (const char* l : labels)
+        if (e.label == l) s = std::max(s, e.s.real());
+    return s;
+  }
+};
+
+CompositePoint composite_point(const std::vector<std::pair<std::string, double>>& changes) {
+  const std::string file = (std::filesystem::path(ROTA_EXAMPLES) / "forward_flight" / "composite_two_cell_baseline.yaml").string();
+  std::ifstream in(file);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  for (const auto& [path, value] : changes) text = io::with_parameter(text, file, path, value);
+  const io::Case c = io::parse_case(text, file);
+  const io::BladeSpec spec = io::required_blade(c);
+  CompositePoint p;
+  p.flight = analysis::solve_forward_flight(io::aeroelastic_case(c, spec), *spec.flight.flight, spec.flight.solution);
+  analysis::FloquetOptions fo;  // as `rota floquet`: the case's solution block
+  fo.steps_per_rev = spec.flight.floquet_steps;
+  fo.coefficient_samples = spec.flight.floquet_samples;
+  p.floquet = analysis::floquet_stability(*p.flight.blade, p.flight.controls, 0.3, p.flight.response, fo);
+  p.objective = io::vibration_objective(p.flight);
+  return p;
+}
+
+const char* const kLambdaH = "sections.spar.walls.top.*.angle,-sections.spar.walls.bottom.*.angle";
+const char* const kLambdaV =
+    "sections.spar.walls.right.1.angle,-sections.spar.walls.left.1.angle,sections.spar.webs.0.plies.*.angle";
+
+}  // namespace
+
+TEST(ForwardFlightCases, CompositeTwoCellSweepAndPlyAngleChangeHubLoadsAndStability) {
+  const CompositePoint base = composite_point({});
+  const CompositePoint swept = composite_point({{"blade.tip.sweep_deg", 20}});
+  const CompositePoint h45 = composite_point({{kLambdaH, 45}});
+  const CompositePoint vp15 = composite_point({{kLambdaV, 15}});
+  const CompositePoint vm15 = composite_point({{kLambdaV, -15}});
+  const CompositePoint swept_hm40 = composite_point({{"blade.tip.sweep_deg", 20}, {kLambdaH, -40}});
+  std::printf("  objective: base %.4e, sweep 20 %.4e, Lambda_h 45 %.4e, Lambda_v +15 %.4e, -15 %.4e\n", base.objective,
+              swept.objective, h45.objective, vp15.objective, vm15.objective);
+  std::printf("  2F/1T least damped: base %+.4f, sweep 20 %+.4f; 1L: base %+.4f, Lambda_v +15 %+.4f, -15 %+.4f\n",
+              base.least_damped({"2F", "1T"}), swept.least_damped({"2F", "1T"}), base.least_damped({"1L"}),
+              vp15.least_damped({"1L"}), vm15.least_damped({"1L"}));
+  std::printf("  sweep 20 with Lambda_h -40: 2F/1T least damped %+.4f\n", swept_hm40.least_damped({"2F", "1T"}));
+  for (const CompositePoint* p : {&base, &swept, &h45, &vp15, &vm15, &swept_hm40}) EXPECT_NEAR(p->flight.thrust_coefficient, 0.005, 1e-4);
+  EXPECT_GT(swept.objective, 1.3 * base.objective);
+  EXPECT_LT(h45.objective, 0.9 * base.objective);
+  EXPECT_LT(base.least_damped({"2F", "1T"}), -0.2);
+  EXPECT_GT(swept.least_damped({"2F", "1T"}), 0.02);
+  EXPECT_LT(base.least_damped({"1L"}), -0.02);
+  EXPECT_GT(vp15.least_damped({"1L"}), 0.0);
+  EXPECT_LT(vm15.least_damped({"1L"}), base.least_damped({"1L"}));
+  EXPECT_LT(swept_hm40.least_damped({"2F", "1T"}), -0.05);
 }

@@ -233,10 +233,14 @@ solution: {modes: 3, harmonics: 4}
   std::printf("  d collective / d C_W: model %.5f, rigid trim %.5f rad (%.2f %%)\n", d.controls.collective, rigid,
               100 * (d.controls.collective / rigid - 1));
   EXPECT_NEAR(d.controls.collective, rigid, 0.01 * std::abs(rigid));
-  // the trim's vertical balance C_T = C_W cos a + C_D sin a, differentiated: exact to round-off
+  // the trim's vertical balance C_T = sqrt((C_W cos a)^2 - C_Y^2) + C_D sin a (the helicopter
+  // rolled to balance the lateral force C_Y), differentiated: exact to round-off. C_Y is small
+  // (the roll a fraction of a degree) and its derivative is left out: 1e-5 relative.
   const double a = base.controls.shaft_angle, da = d.controls.shaft_angle;
   const double D = analysis::drag_coefficient(base.condition, a);
   const double dD = (analysis::drag_coefficient(base.condition, a + 1e-7) - analysis::drag_coefficient(base.condition, a - 1e-7)) / 2e-7;
-  const double dct = std::cos(a) - 0.005 * std::sin(a) * da + dD * da * std::sin(a) + D * std::cos(a) * da;
-  EXPECT_NEAR(d.thrust_coefficient, dct, 1e-6 * dct);
+  const double cy = base.hub.mean(1) / (base.hub.mean(2) / base.thrust_coefficient), Wa = 0.005 * std::cos(a);
+  const double v = std::sqrt(Wa * Wa - cy * cy);
+  const double dct = Wa / v * (std::cos(a) - 0.005 * std::sin(a) * da) + dD * da * std::sin(a) + D * std::cos(a) * da;
+  EXPECT_NEAR(d.thrust_coefficient, dct, 1e-5 * dct);
 }

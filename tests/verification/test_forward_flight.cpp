@@ -69,7 +69,13 @@ TEST(ForwardFlight, HubLoadsOfIdenticalBladesHoldOnlyBladePassageHarmonics) {
     for (int k = 0; k < 6; ++k)
       EXPECT_LT(h.amplitude()(k) / (k < 3 ? r.force_scale : r.moment_scale), 1e-12 * scale) << h.harmonic << " " << k;
   }
-  EXPECT_NEAR(r.thrust_coefficient, 0.005 * std::cos(r.controls.shaft_angle) + analysis::drag_coefficient(propulsive(0.3), r.controls.shaft_angle) * std::sin(r.controls.shaft_angle), 1e-9);
+  // the helicopter rolled by phi to balance the rotor's lateral force: C_T = C_W cos a cos phi + C_D sin a
+  const double a = r.controls.shaft_angle, cy = r.hub.mean(1) / (r.thrust_coefficient > 0 ? r.hub.mean(2) / r.thrust_coefficient : 1.0);
+  const double phi = std::asin(-cy / (0.005 * std::cos(a)));
+  EXPECT_GT(std::abs(phi), 1e-3);  // the soft-in-plane rotor's lateral force tilts it by a fraction of a degree
+  EXPECT_LT(std::abs(phi), 0.05);
+  EXPECT_NEAR(r.thrust_coefficient,
+              0.005 * std::cos(a) * std::cos(phi) + analysis::drag_coefficient(propulsive(0.3), a) * std::sin(a), 1e-9);
   EXPECT_LT(std::abs(r.hub.mean(3)), 1e-8 * r.moment_scale);
   EXPECT_LT(std::abs(r.hub.mean(4)), 1e-8 * r.moment_scale);
   // a forward flight trim of the literature's sense: forward shaft tilt, forward cyclic (theta_1s < 0)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -59,54 +60,114 @@ NonsymmetricEigen eigen(const Eigen::MatrixXd& A, const char* what) {
   }
 }
 
-// The averaged mode a Floquet exponent belongs to. Its eigenvector w in the averaged system's
-// eigenvector basis, c = V^-1 w (at mu = 0 a unit vector: the identification is exact); of the
-// modes with a fair share of it (a quarter of the largest |c_k| or more: strongly periodic
-// systems mix them), the one nearest to the principal exponent s0 in the complex plane with the
-// frequency taken modulo 1 (the Floquet exponent is only known so), |Re| + |Im mod 1|: the
-// periodic terms move an exponent a little from its averaged eigenvalue, not to another mode's.
-int matching_mode(const Eigen::PartialPivLU<Eigen::MatrixXcd>& V, const Eigen::VectorXcd& values,
-                  const Eigen::VectorXcd& w, std::complex<double> s0) {
+// How far a Floquet exponent is from an averaged mode k. Its eigenvector w in the averaged
+// system's eigenvector basis, c = V^-1 w (at mu = 0 a unit vector: the identification is exact);
+// the modes with a share of it (5 % of the largest |c_k| or more: strongly periodic systems mix
+// them, and where two exponents compete for one mode the second takes its next) are candidates, at the distance from the principal exponent s0 in the complex
+// plane with the frequency taken modulo 1 (the Floquet exponent is only known so), |Re| + |Im mod
+// 1|: the periodic terms move an exponent a little from its averaged eigenvalue, not to another
+// mode's. A tenth of the share the mode lacks is added: two modes whose frequencies coincide
+// modulo 1 (1F at 1.11 and the conjugate of 2F at 2.89 per rev: a 4/rev combination) are told
+// apart by the eigenvector. Infinite for the modes that are not candidates.
+Eigen::VectorXd mode_distances(const Eigen::PartialPivLU<Eigen::MatrixXcd>& V, const Eigen::VectorXcd& values,
+                               const Eigen::VectorXcd& w, std::complex<double> s0) {
   const Eigen::VectorXd c = V.solve(w).cwiseAbs();
   const double top = c.maxCoeff();
-  auto distance = [&](int k) {
-    const double d = values(k).imag() - s0.imag();
-    return std::abs(values(k).real() - s0.real()) + std::abs(d - std::round(d));
-  };
-  int best = -1;
+  if (!(top > 0.0) || !std::isfinite(top)) throw ConvergenceError("floquet: a monodromy eigenvector is not finite");
+  Eigen::VectorXd d = Eigen::VectorXd::Constant(c.size(), std::numeric_limits<double>::infinity());
   for (int k = 0; k < int(c.size()); ++k) {
-    if (!(c(k) >= 0.25 * top)) continue;
-    if (best < 0 || distance(k) < distance(best)) best = k;
+    if (!(c(k) >= 0.05 * top)) continue;
+    const double di = values(k).imag() - s0.imag();
+    d(k) = std::abs(values(k).real() - s0.real()) + std::abs(di - std::round(di)) + 0.1 * (1.0 - c(k) / top);
   }
-  if (best < 0) throw ConvergenceError("floquet: a monodromy eigenvector is not finite");
-  return best;
+  return d;
 }
 
-// Labels of the averaged system's modes, one basis label per mode: a mode's share of each basis
-// coordinate is its eigenvector's |displacement| there (relative to its largest), and the labels
-// go out greedily by the largest share, each label to at most two eigenvalues (a complex pair, or
-// the two real roots of an overdamped mode). So that every mode of the basis is named once even
-// where the aerodynamic coupling makes one mode's eigenvector dominated by another's coordinate
-// (the torsion mode of a composite blade whose pitch drives a large flap motion).
-std::vector<std::string> averaged_mode_labels(const NonsymmetricEigen& avg, int m, const std::vector<std::string>& labels) {
-  const int n = int(avg.values.size());
-  struct Share {
-    double share;
+// The averaged mode of each exponent (rows of `distance`): the nearest, but each averaged mode
+// (with its conjugate) taken by one complex exponent or two real ones (a pair locked at a
+// multiple of 1/2 per rev), nearest pairs first; an exponent left without a free candidate takes
+// its nearest.
+std::vector<int> assign_modes(const std::vector<Eigen::VectorXd>& distance, const std::vector<bool>& real_exponent,
+                              const Eigen::VectorXcd& values) {
+  const int n = int(values.size());
+  auto pair_of = [&](int k) {  // the index standing for k and its conjugate
+    int best = k;
+    for (int q = 0; q < n; ++q)
+      if (std::abs(values(q) - std::conj(values(k))) <= 1e-8 * std::max(1.0, std::abs(values(k))) &&
+          values(q).imag() > values(best).imag())
+        best = q;
+    return best;
+  };
+  struct Option {
+    double d;
+    int exponent, mode;
+  };
+  std::vector<Option> options;
+  for (int e = 0; e < int(distance.size()); ++e)
+    for (int k = 0; k < n; ++k)
+      if (std::isfinite(distance[std::size_t(e)](k))) options.push_back({distance[std::size_t(e)](k), e, k});
+  std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.d < b.d; });
+  std::vector<int> out(distance.size(), -1), load(std::size_t(n), 0);
+  for (const Option& o : options) {
+    const int p = pair_of(o.mode), need = real_exponent[std::size_t(o.exponent)] ? 1 : 2;
+    if (out[std::size_t(o.exponent)] >= 0 || load[std::size_t(p)] + need > 2) continue;
+    out[std::size_t(o.exponent)] = o.mode;
+    load[std::size_t(p)] += need;
+  }
+  for (std::size_t e = 0; e < out.size(); ++e)
+    if (out[e] < 0) distance[e].minCoeff(&out[e]);
+  return out;
+}
+
+// Labels of the averaged system's modes, one basis label per mode. A mode's claim to basis mode
+// j: its eigenvector's |displacement| share of coordinate j (relative to its largest), times
+// exp(-|Im s - omega_j| / omega_j), how near its frequency is to j's in vacuo. The labels go out
+// greedily by the largest claim, each to one oscillating mode (a complex pair; its conjugate takes
+// the same name) or to two real roots (an overdamped mode). So that every mode of the basis is named
+// once even where the coupling makes one mode's eigenvector dominated by another's coordinate: at
+// mu = 0.3 and 8 deg of collective the soft-in-plane lag mode carries as much flap as lag; the
+// torsion mode of the composite blade is dominated, in mass-normalized coordinates, by the
+// flapping its pitch drives.
+std::vector<std::string> averaged_mode_labels(const NonsymmetricEigen& avg, const rotor::ModalBasis& basis) {
+  const int n = int(avg.values.size()), m = basis.mode_count;
+  struct Claim {
+    double score;
     int mode, coordinate;
   };
-  std::vector<Share> shares;
+  std::vector<Claim> claims;
   for (int k = 0; k < n; ++k) {
+    if (avg.values(k).imag() < 0.0) continue;  // named with its conjugate below
     const Eigen::VectorXd a = avg.vectors.col(k).head(m).cwiseAbs();
     const double top = a.maxCoeff();
-    for (int j = 0; j < m; ++j) shares.push_back({top > 0.0 ? a(j) / top : 0.0, k, j});
+    for (int j = 0; j < m; ++j) {
+      const double w = std::max(basis.frequency_per_rev(j), 1e-3);
+      const double near = std::exp(-std::abs(avg.values(k).imag() - w) / w);
+      claims.push_back({top > 0.0 ? a(j) / top * near : 0.0, k, j});
+    }
   }
-  std::stable_sort(shares.begin(), shares.end(), [](const Share& a, const Share& b) { return a.share > b.share; });
+  std::stable_sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) { return a.score > b.score; });
   std::vector<std::string> out(n);
-  std::vector<int> used(m, 0);
-  for (const Share& s : shares) {
-    if (!out[s.mode].empty() || used[s.coordinate] >= 2) continue;
-    out[s.mode] = s.coordinate < int(labels.size()) ? labels[s.coordinate] : std::to_string(s.coordinate + 1);
-    ++used[s.coordinate];
+  std::vector<int> used(m, 0);  // eigenvalues named after each basis mode: at most 2
+  for (const Claim& c : claims) {
+    const int slots = avg.values(c.mode).imag() > 0.0 ? 2 : 1;
+    if (!out[c.mode].empty() || used[c.coordinate] + slots > 2) continue;
+    out[c.mode] = c.coordinate < int(basis.labels.size()) ? basis.labels[c.coordinate] : std::to_string(c.coordinate + 1);
+    used[c.coordinate] += slots;
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!out[k].empty()) continue;
+    // a conjugate: its partner's name; a mode left over (more real roots than slots): the
+    // dominant coordinate's
+    int partner = -1;
+    for (int q = 0; q < n; ++q)
+      if (!out[q].empty() && (partner < 0 || std::abs(avg.values(q) - std::conj(avg.values(k))) <
+                                                 std::abs(avg.values(partner) - std::conj(avg.values(k)))))
+        partner = q;
+    Eigen::Index dominant;
+    avg.vectors.col(k).head(m).cwiseAbs().maxCoeff(&dominant);
+    const bool conjugate = partner >= 0 && std::abs(avg.values(partner) - std::conj(avg.values(k))) <=
+                                               1e-8 * std::max(1.0, std::abs(avg.values(k)));
+    out[k] = conjugate ? out[partner] : basis.labels.at(std::size_t(dominant));
   }
   return out;
 }
@@ -235,34 +296,50 @@ FloquetResult floquet_stability(rotor::ModalBlade& blade, const rotor::Controls&
   const NonsymmetricEigen floq = eigen(Phi, "monodromy matrix");
   const NonsymmetricEigen avg = eigen(out.averaged_system, "averaged system");
   out.averaged_eigenvalues = avg.values;
+  out.averaged_vectors = avg.vectors;
   const Eigen::PartialPivLU<Eigen::MatrixXcd> V(avg.vectors);
-  const std::vector<std::string> labels = averaged_mode_labels(avg, m, blade.basis().labels);
+  const std::vector<std::string> labels = averaged_mode_labels(avg, blade.basis());
   const double Om = blade.omega();
 
+  // A multiplier far below the largest is lost in the round-off of Phi (~1e-16 |Phi|, amplified by
+  // the conditioning of the eigenproblem): it is reported at this floor, as a bound.
+  constexpr double kMultiplierResolution = 1e-13;
+  const double floor = kMultiplierResolution * floq.values.cwiseAbs().maxCoeff();
   out.exponent_sum = 0.0;
+  std::vector<Eigen::VectorXd> distance;
+  std::vector<bool> real_exponent;
   for (int i = 0; i < n; ++i) {
-    const std::complex<double> L = floq.values(i);
-    if (!(std::abs(L) > 0.0) || !std::isfinite(std::abs(L)))
-      throw ConvergenceError("floquet: a characteristic multiplier is zero or not finite");
+    std::complex<double> L = floq.values(i);
+    if (!std::isfinite(std::abs(L))) throw ConvergenceError("floquet: a characteristic multiplier is not finite");
+    const bool resolved = std::abs(L) >= floor;
+    if (!resolved) L = std::abs(L) > 0.0 ? L * (floor / std::abs(L)) : std::complex<double>(floor, 0.0);
     out.exponent_sum += std::log(std::abs(L)) / (2.0 * M_PI);
     // one of each conjugate pair (LAPACK returns the pairs exactly conjugate), every real one
     if (L.imag() < 0.0) continue;
     FloquetExponent e;
     e.multiplier = L;
-    const std::complex<double> s0 = std::log(L) / (2.0 * M_PI);  // principal: Im in (-1/2, 1/2]
+    e.resolved = resolved;
+    e.s = std::log(L) / (2.0 * M_PI);  // principal for now: Im in (-1/2, 1/2]
     e.vector = floq.vectors.col(i);
-    e.averaged_mode = matching_mode(V, avg.values, e.vector, s0);
+    distance.push_back(mode_distances(V, avg.values, e.vector, e.s));
+    real_exponent.push_back(L.imag() == 0.0);
+    out.exponents.push_back(std::move(e));
+  }
+  const std::vector<int> modes = assign_modes(distance, real_exponent, avg.values);
+  for (std::size_t k = 0; k < out.exponents.size(); ++k) {
+    FloquetExponent& e = out.exponents[k];
+    const std::complex<double> s0 = e.s;
+    e.averaged_mode = modes[k];
     e.shift = int(std::lround(avg.values(e.averaged_mode).imag() - s0.imag()));
     e.s = s0 + std::complex<double>(0.0, e.shift);
     if (e.s.imag() < 0.0) {  // the conjugate multiplier's exponent is the one with Im >= 0
-      e.s = std::conj(e.s), e.multiplier = std::conj(L), e.vector = e.vector.conjugate();
+      e.s = std::conj(e.s), e.multiplier = std::conj(e.multiplier), e.vector = e.vector.conjugate();
       // relative to the principal logarithm of the multiplier reported (a negative real one: +1/2)
       e.shift = int(std::lround(e.s.imag() - std::arg(e.multiplier) / (2.0 * M_PI)));
     }
     e.frequency_hz = e.s.imag() * Om / (2.0 * M_PI);
     e.damping_ratio = std::abs(e.s) > 0.0 ? -e.s.real() / std::abs(e.s) : 0.0;
     e.label = labels[e.averaged_mode];
-    out.exponents.push_back(std::move(e));
   }
   std::sort(out.exponents.begin(), out.exponents.end(), [](const FloquetExponent& a, const FloquetExponent& b) {
     return a.s.real() != b.s.real() ? a.s.real() > b.s.real() : a.s.imag() < b.s.imag();

@@ -42,6 +42,9 @@ struct FloquetExponent {
   std::string label;                // basis label of its averaged mode (averaged_mode_labels in floquet.cpp)
   int averaged_mode = -1;           // index in FloquetResult::averaged_eigenvalues it was matched to
   Eigen::VectorXcd vector;          // monodromy eigenvector (dy, dy') at psi = 0, unit 2-norm
+  // false when |Lambda| is below what the monodromy matrix resolves (kMultiplierResolution of its
+  // largest multiplier: a mode damped by more than ~5 per rev): Re s is then an upper bound
+  bool resolved = true;
   // The hover rule (analysis::Eigenvalue::unstable): Re s > 1e-7 |s|.
   bool unstable() const;
 };
@@ -55,6 +58,8 @@ struct FloquetResult {
   Eigen::MatrixXd monodromy;                 // Phi(2 pi), 2m x 2m
   Eigen::MatrixXd averaged_system;           // mean of A(psi) over the period
   Eigen::VectorXcd averaged_eigenvalues;     // its eigenvalues (all 2m)
+  Eigen::MatrixXcd averaged_vectors;         // and eigenvectors (columns, unit 2-norm): an exponent's mode
+                                             // shape for following it across a parameter sweep
   int steps_per_rev = 0;
   int evaluations = 0;                       // ModalBlade::evaluate calls (with derivatives)
   int coefficient_samples = 0;               // as in the options

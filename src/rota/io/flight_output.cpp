@@ -30,6 +30,8 @@ Json controls_json(const rotor::Controls& u) {
 
 double scale(const analysis::ForwardFlightResult& r, int k) { return k < 3 ? r.force_scale : r.moment_scale; }
 
+}  // namespace
+
 // The mean hub loads in trim-coefficient form: by rho pi R^2 (Omega R)^2 and that times R.
 rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r) {
   const beam::StructuralCase& c = r.blade->model().input();
@@ -40,7 +42,6 @@ rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r) {
   return C;
 }
 
-}  // namespace
 
 double vibration_objective(const analysis::ForwardFlightResult& r) {
   const rotor::Load6 a = r.hub.harmonic(r.hub.blades).amplitude();
@@ -111,7 +112,8 @@ Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::
                     {"damping_ratio", e.damping_ratio},
                     {"frequency_hz", e.frequency_hz},
                     {"multiplier_abs", std::abs(e.multiplier)},
-                    {"unstable", e.unstable()}});
+                    {"unstable", e.unstable()},
+                    {"resolved", e.resolved}});
     out["floquet"] = fj;
     out["floquet_check"] = {{"exponent_sum", fl->exponent_sum},
                             {"mean_trace", fl->mean_trace},

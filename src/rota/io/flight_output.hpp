@@ -14,6 +14,9 @@ namespace rota::io {
 // moments, nondimensional, J = sqrt(Fx^2 + Fy^2 + Fz^2) + sqrt(Mx^2 + My^2 + Mz^2).
 double vibration_objective(const analysis::ForwardFlightResult& r);
 
+// The mean hub loads in trim-coefficient form: by rho pi R^2 (Omega R)^2 and that times R.
+rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r);
+
 // {advance_ratio, trim {kind, collective_deg, cyclic_cos_deg, cyclic_sin_deg, shaft_angle_deg,
 // inflow}, rigid_start {same}, thrust_coefficient, ct_over_sigma, flapping {cos, sin}, rotor {...},
 // basis {modes, labels, frequency_per_rev}, hub_loads {mean, harmonics: [{harmonic, Fx..Mz:

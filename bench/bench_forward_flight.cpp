@@ -49,21 +49,25 @@ namespace {
 
 using namespace rota;
 
+// The benchmark blade from a case of the two-cell blade's file: 10 straight elements, the
+// forward-flight baseline's aerodynamics.
+beam::StructuralCase benchmark_blade(const io::Case& file) {
+  io::BladeSpec spec = io::required_blade(file);
+  spec.blade.elements = 10;
+  beam::StructuralCase s = io::structural_case(file, spec);
+  io::AeroSpec a;
+  a.aero.enabled = true;
+  a.aero.airfoil.lift_slope = 2.0 * M_PI;
+  a.aero.airfoil.drag_coefficient = 0.01;
+  a.solidity = 0.07;
+  a.lock_number = 5.5;
+  io::enable_aero(s, a);
+  return s;
+}
+
 const beam::StructuralCase& composite_case() {
-  static const beam::StructuralCase c = [] {
-    const io::Case file = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml");
-    io::BladeSpec spec = io::required_blade(file);
-    spec.blade.elements = 10;
-    beam::StructuralCase s = io::structural_case(file, spec);
-    io::AeroSpec a;
-    a.aero.enabled = true;
-    a.aero.airfoil.lift_slope = 2.0 * M_PI;
-    a.aero.airfoil.drag_coefficient = 0.01;
-    a.solidity = 0.07;
-    a.lock_number = 5.5;
-    io::enable_aero(s, a);
-    return s;
-  }();
+  static const beam::StructuralCase c =
+      benchmark_blade(io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml"));
   return c;
 }
 
@@ -298,25 +302,14 @@ void BM_sensitivity(benchmark::State& state) {
 void BM_sensitivity_ply(benchmark::State& state) {
   const analysis::ForwardFlightResult& t = trimmed();
   const std::string file = std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml";
-  const io::Case c0 = io::load_case(file);
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string path = "sections.spar.walls.top.0.angle";
   analysis::DesignParameter p;
   p.name = path, p.value = io::parameter_value(text, file, path), p.zero_scale = 10.0;
   p.at = [&](double v) {
-    const io::Case c = io::parse_case(io::with_parameter(text, file, path, v), file);
-    io::BladeSpec spec = io::required_blade(c);
-    spec.blade.elements = 10;
-    beam::StructuralCase s = io::structural_case(c, spec);
-    io::AeroSpec a;
-    a.aero.enabled = true;
-    a.aero.airfoil.lift_slope = 2.0 * M_PI;
-    a.aero.airfoil.drag_coefficient = 0.01;
-    a.solidity = 0.07;
-    a.lock_number = 5.5;
-    io::enable_aero(s, a);
-    return analysis::DesignPoint{s, propulsive()};
+    return analysis::DesignPoint{benchmark_blade(io::parse_case(io::with_parameter(text, file, path, v), file)),
+                                 propulsive()};
   };
   analysis::SensitivityOptions o;
   o.flight = options(true);

@@ -190,7 +190,7 @@ int run_sweep(const SweepOptions& o) {
                s.values.back(), chosen.name);
 
   const std::vector<SweepPoint> points = solve(s);
-  const std::vector<SweepBranch> branches = analysis::track_modes(points);
+  const std::vector<SweepBranch> branches = analysis::track_modes(points, chosen.follow_labels);
   warn_weak_correlation(s, points, branches);
   const io::Json doc = document(s, points, branches, seconds_since(t0));
   if (!o.json) print_table(s, points, branches);

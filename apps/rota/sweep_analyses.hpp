@@ -37,6 +37,8 @@ struct SweepAnalysis {
   // The structural model of the case (sections analysed, a uniform blade tuned); may throw
   // ConvergenceError, which fails the point.
   Structure structure = [](const io::Case& c, const io::BladeSpec& s) { return io::structural_case(c, s); };
+  // follow the eigenvalues across the sweep by their labels first (analysis::track_modes)
+  bool follow_labels = false;
 };
 
 // Every analysis, the defaults by key first.

@@ -115,13 +115,18 @@ def plot_loads(ax, rows, xlabel, style="-o", suffix=""):
     ax.grid(alpha=0.3)
 
 
-def plot_f3(d):
+def four_studies(d, plot, title, name):
+    """One panel per parameter study, each drawn by plot(ax, rows, xlabel)."""
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     for ax, (study, xlabel) in zip(axes.flat, STUDIES):
-        plot_loads(ax, read_sweep(os.path.join(d, study, "sweep.csv")), xlabel)
+        plot(ax, read_sweep(os.path.join(d, study, "sweep.csv")), xlabel)
     axes[0, 0].legend(fontsize=8, ncol=2)
-    fig.suptitle("F3: 4/rev hub shears and moments, $\\mu$ = 0.3")
-    save(fig, os.path.join(d, "f3_hub_loads.png"))
+    fig.suptitle(title)
+    save(fig, os.path.join(d, name))
+
+
+def plot_f3(d):
+    four_studies(d, plot_loads, "F3: 4/rev hub shears and moments, $\\mu$ = 0.3", "f3_hub_loads.png")
 
 
 def plot_damping(ax, rows, xlabel, style="-o", suffix=""):
@@ -137,12 +142,7 @@ def plot_damping(ax, rows, xlabel, style="-o", suffix=""):
 
 
 def plot_f4(d):
-    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
-    for ax, (study, xlabel) in zip(axes.flat, STUDIES):
-        plot_damping(ax, read_sweep(os.path.join(d, study, "sweep.csv")), xlabel)
-    axes[0, 0].legend(fontsize=8, ncol=2)
-    fig.suptitle("F4: Floquet damping of the first six modes, $\\mu$ = 0.3")
-    save(fig, os.path.join(d, "f4_floquet.png"))
+    four_studies(d, plot_damping, "F4: Floquet damping of the first six modes, $\\mu$ = 0.3", "f4_floquet.png")
 
 
 def plot_f5(d):

@@ -1,6 +1,8 @@
 #pragma once
 // What the command-line tests share: running the `rota` program and editing case-file text.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -34,6 +36,30 @@ inline Output run_rota(const std::string& args, const fs::path& dir) {
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
+
+// A command-line test with a scratch directory of its own (named after the fixture and the process,
+// removed afterwards) in which `rota` runs and the cases are written.
+class CliTest : public ::testing::Test {
+ protected:
+  explicit CliTest(const std::string& name) : name_(name) {}
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rota_" + name_ + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Output rota(const std::string& args) const { return run_rota(args, dir_); }
+  static std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+  // `text` written to `name` in the directory; its path, quoted for the command line
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return quoted(p);
+  }
+  fs::path dir_;
+
+ private:
+  std::string name_;
+};
 
 // `s` with its one occurrence of `from` replaced (a test text without it, or with it twice, is a
 // mistake in the test).

@@ -166,14 +166,9 @@ std::vector<Broken> broken_cases() {
   };
 }
 
-class BrokenInputs : public ::testing::Test {
+class BrokenInputs : public CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rota_broken_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  BrokenInputs() : CliTest("broken") {}
 };
 
 TEST_F(BrokenInputs, BaseCaseIsValid) {

@@ -29,20 +29,9 @@ flight:
 solution: {modes: 5, harmonics: 4}
 )";
 
-class FlightCli : public ::testing::Test {
+class FlightCli : public CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rota_flight_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Output rota(const std::string& args) const { return run_rota(args, dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return "'" + p.string() + "'";
-  }
-  fs::path dir_;
+  FlightCli() : CliTest("flight_cli") {}
 };
 
 TEST_F(FlightCli, FloquetGivesTrimHubLoadsTipResponseAndExponents) {

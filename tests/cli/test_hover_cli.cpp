@@ -26,20 +26,9 @@ hover: {collective_deg: 8}
 stability: {method: modal, modes: 6}
 )";
 
-class HoverCli : public ::testing::Test {
+class HoverCli : public CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rota_hover_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Output rota(const std::string& args) const { return run_rota(args, dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return "'" + p.string() + "'";
-  }
-  fs::path dir_;
+  HoverCli() : CliTest("hover_cli") {}
 };
 
 TEST_F(HoverCli, ShippedExampleGivesTrimDeflectionsAndLabelledEigenvalues) {

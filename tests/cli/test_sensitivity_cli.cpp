@@ -30,20 +30,9 @@ flight:
 solution: {modes: 5, harmonics: 4}
 )";
 
-class SensitivityCli : public ::testing::Test {
+class SensitivityCli : public CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rota_sensitivity_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Output rota(const std::string& args) const { return run_rota(args, dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return "'" + p.string() + "'";
-  }
-  fs::path dir_;
+  SensitivityCli() : CliTest("sensitivity_cli") {}
 };
 
 TEST_F(SensitivityCli, TrimWritesTheDerivativesOfEachParameter) {

@@ -16,16 +16,10 @@ namespace fs = std::filesystem;
 using namespace rota::test;
 using nlohmann::json;
 
-class SweepCli : public ::testing::Test {
+class SweepCli : public CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rota_sweep_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  SweepCli() : CliTest("sweep_cli") {}
 
-  Output rota(const std::string& args) const { return run_rota(args, dir_); }
-  static std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
   static fs::path example(const char* name) { return fs::path(ROTA_EXAMPLES) / name; }
   // The example with `from` replaced by `to`, written into the test directory.
   fs::path edited(const char* name, const std::string& from, const std::string& to) const {
@@ -43,7 +37,6 @@ class SweepCli : public ::testing::Test {
     return hz;
   }
 
-  fs::path dir_;
 };
 
 const json* branch(const json& doc, const std::string& label) {

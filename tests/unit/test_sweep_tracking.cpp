@@ -262,3 +262,38 @@ TEST(RunSweep, SameNumbersOnOneAndTwoThreads) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two points of an analysis that names each mode once (Floquet): between them the shapes of 1L
+// and 1F exchange (as they do across a coupling that vanishes at zero ply angle), and a third
+// mode's label repeats at the second point.
+std::vector<SweepPoint> relabelled() {
+  Eigen::VectorXcd x(3), y(3), z(3);
+  x << 1, 0, 0;
+  y << 0, 1, 0;
+  z << 0, 0, 1;
+  SweepPoint a, b;
+  a.value = 0, b.value = 1;
+  a.ok = b.ok = true;
+  a.eigen = {eigen("1L", 0.7, x), eigen("1F", 1.1, y), eigen("2F", 2.9, z)};
+  b.eigen = {eigen("1L", 0.6, y), eigen("1F", 1.1, x), eigen("1F", 2.8, z)};
+  return {a, b};
+}
+
+}  // namespace
+
+TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
+  const std::vector<SweepPoint> p = relabelled();
+  const auto by_label = analysis::track_modes(p, true);
+  ASSERT_EQ(by_label.size(), 3u);
+  EXPECT_DOUBLE_EQ(by_label[0].imag_per_rev[1], 0.6);  // 1L: its label, though its shape is 1F's
+  EXPECT_DOUBLE_EQ(by_label[0].mac[1], 0.0);
+  // 1F appears twice at the second point: matched by correlation among the two left
+  EXPECT_DOUBLE_EQ(by_label[1].imag_per_rev[1], 1.1);
+  EXPECT_DOUBLE_EQ(by_label[2].imag_per_rev[1], 2.8);
+  // by correlation alone, the shapes decide
+  const auto by_shape = analysis::track_modes(p, false);
+  EXPECT_DOUBLE_EQ(by_shape[0].imag_per_rev[1], 1.1);
+  EXPECT_DOUBLE_EQ(by_shape[1].imag_per_rev[1], 0.6);
+}

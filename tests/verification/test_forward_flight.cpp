@@ -174,3 +174,23 @@ TEST(ForwardFlight, NonConvergenceIsReported) {
   o.continuation = false;
   EXPECT_THROW(analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), o), ConvergenceError);
 }
+
+// Robustness at high advance ratio: at mu = 0.5 the reverse-flow circle reaches half the radius
+// on the retreating side. The trim is found (no stall is modelled, so the collective only grows)
+// and met to the tolerance: the vertical balance with the roll angle, the moments about the c.g.
+TEST(ForwardFlight, HighAdvanceRatioWithLargeReverseFlowIsTrimmed) {
+  const analysis::ForwardFlightResult r3 = analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), small_basis());
+  const analysis::ForwardFlightResult r5 = analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.5), small_basis());
+  EXPECT_LE(r5.residual_history.back(), 1e-9);
+  EXPECT_LE(r5.trim_residual_history.back(), 1e-9);
+  const double a = r5.controls.shaft_angle, cy = r5.hub.mean(1) / (r5.hub.mean(2) / r5.thrust_coefficient);
+  EXPECT_NEAR(r5.thrust_coefficient,
+              std::sqrt(std::pow(0.005 * std::cos(a), 2) - cy * cy) + analysis::drag_coefficient(propulsive(0.5), a) * std::sin(a),
+              1e-9);
+  EXPECT_LT(std::abs(r5.hub.mean(3)), 1e-8 * r5.moment_scale);
+  EXPECT_LT(std::abs(r5.hub.mean(4)), 1e-8 * r5.moment_scale);
+  // more drag to overcome: more forward tilt, more collective and forward cyclic than at mu = 0.3
+  EXPECT_GT(r5.controls.shaft_angle, r3.controls.shaft_angle);
+  EXPECT_GT(r5.controls.collective, r3.controls.collective);
+  EXPECT_LT(r5.controls.cyclic_sin, r3.controls.cyclic_sin);
+}

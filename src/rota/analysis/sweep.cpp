@@ -163,9 +163,42 @@ void record(SweepBranch& branch, std::size_t k, const SweepEigen& e, double mac)
   branch.mac[k] = mac;
 }
 
+// follow_labels: each branch whose previous label is carried by exactly one eigenvalue of the next
+// point takes it; the rest are matched as before among the eigenvalues left.
+std::vector<Match> match(const std::vector<const SweepEigen*>& last, const std::vector<SweepEigen>& next,
+                         bool follow_labels) {
+  std::vector<Match> out(last.size());
+  std::vector<bool> taken(next.size(), false);
+  std::vector<std::size_t> rest_branches;
+  for (std::size_t b = 0; b < last.size(); ++b) {
+    int found = -1, count = 0;
+    for (std::size_t m = 0; m < next.size() && follow_labels; ++m)
+      if (next[m].label == last[b]->label) found = int(m), ++count;
+    if (count == 1 && !taken[std::size_t(found)]) {
+      const bool vectors = last[b]->vector.size() > 0 && last[b]->vector.size() == next[std::size_t(found)].vector.size();
+      out[b] = {found, vectors ? complex_mac(last[b]->vector, next[std::size_t(found)].vector) : std::nan("")};
+      taken[std::size_t(found)] = true;
+    } else {
+      rest_branches.push_back(b);
+    }
+  }
+  if (rest_branches.empty()) return out;
+  std::vector<const SweepEigen*> rest_last;
+  std::vector<SweepEigen> rest_next;
+  std::vector<int> index;
+  for (std::size_t b : rest_branches) rest_last.push_back(last[b]);
+  for (std::size_t m = 0; m < next.size(); ++m)
+    if (!taken[m]) rest_next.push_back(next[m]), index.push_back(int(m));
+  const std::vector<Match> rest = comparable(rest_last, rest_next) ? match_by_correlation(rest_last, rest_next)
+                                                                   : match_by_order(rest_last, rest_next);
+  for (std::size_t i = 0; i < rest_branches.size(); ++i)
+    if (rest[i].candidate >= 0) out[rest_branches[i]] = {index[std::size_t(rest[i].candidate)], rest[i].mac};
+  return out;
+}
+
 }  // namespace
 
-std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points) {
+std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points, bool follow_labels) {
   const auto first = std::find_if(points.begin(), points.end(), [](const SweepPoint& p) { return p.ok; });
   if (first == points.end()) return {};
   const std::size_t n = points.size(), start = std::size_t(first - points.begin());
@@ -183,7 +216,7 @@ std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points) {
   for (std::size_t k = start + 1; k < n; ++k) {
     const std::vector<SweepEigen>& next = points[k].eigen;
     if (!points[k].ok || branches.empty()) continue;
-    const std::vector<Match> matches = comparable(last, next) ? match_by_correlation(last, next) : match_by_order(last, next);
+    const std::vector<Match> matches = match(last, next, follow_labels);
     for (std::size_t b = 0; b < branches.size(); ++b) {
       const Match& m = matches[b];
       if (m.candidate < 0) continue;

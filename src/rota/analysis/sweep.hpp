@@ -55,6 +55,12 @@ double scalar(const SweepPoint& point, const std::string& name);
 // The eigenvalues of the converged points followed as branches: one branch per eigenvalue of the
 // first converged point, matched at each next converged point by the MAC with the branch's
 // vector at the previous converged point (analysis/mode_tracking.hpp).
-std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points);
+//
+// follow_labels: a branch first takes the eigenvalue of the next point that has its label at the
+// previous point, when exactly one has it (the analysis names each mode once, as Floquet does:
+// its labels come from the averaged system's modes, smoother than the monodromy's vectors); the
+// others are matched by MAC among the rest. Off (hover, modes), only the MAC: there the labels
+// name the dominant coordinate, which changes along a sweep while the branch goes on.
+std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points, bool follow_labels = false);
 
 }  // namespace rota::analysis

@@ -64,7 +64,10 @@ void print_flight(const BladeRun& run, const analysis::ForwardFlightResult& r, c
   for (std::size_t i = 0; i < fl->exponents.size() && i < kPrintedExponents; ++i) {
     const analysis::FloquetExponent& e = fl->exponents[i];
     std::cout << fmt::format("{:>5} {:>6} {:>12.5f} {:>12.5f} {:>10.5f}{}\n", i + 1, e.label, e.s.real(), e.s.imag(),
-                             e.damping_ratio, e.unstable() ? "  UNSTABLE" : "");
+                             e.damping_ratio,
+                             !e.resolved ? "  unresolved: Re only a bound (multiplier below 1e-13 of the largest)"
+                             : e.unstable() ? "  UNSTABLE"
+                                            : "");
   }
   std::cout << (fl->stable() ? "\nThe blade is stable.\n" : "\nThe blade is UNSTABLE (a real part > 0).\n");
 }

@@ -154,6 +154,10 @@ def plot_f5(d):
         plot_loads(axes[0, col], swept, xlabel, "--s", " ($\\Lambda_s$ = 20)")
         plot_damping(axes[1, col], straight, xlabel, "-o", " ($\\Lambda_s$ = 0)")
         plot_damping(axes[1, col], swept, xlabel, "--s", " ($\\Lambda_s$ = 20)")
+        # with 20 deg of sweep, Lambda_h = +10 to +20 deg diverges (a real exponent of ~+9 per rev,
+        # the rest unresolved bounds): kept off the scale so that the stable range can be read
+        axes[1, col].set_ylim(-1.8, 0.5)
+    axes[1, 0].text(12, 0.35, "divergence: Re > 0.5\n(off scale)", fontsize=7, ha="center", va="top")
     axes[0, 0].legend(fontsize=6, ncol=2)
     axes[1, 0].legend(fontsize=6, ncol=2)
     fig.suptitle("F5: tip sweep combined with ply orientation, $\\mu$ = 0.3 (solid: straight tip, dashed: 20 deg sweep)")

@@ -63,10 +63,10 @@ NonsymmetricEigen eigen(const Eigen::MatrixXd& A, const char* what) {
 // How far a Floquet exponent is from an averaged mode k. Its eigenvector w in the averaged
 // system's eigenvector basis, c = V^-1 w (at mu = 0 a unit vector: the identification is exact);
 // the modes with a share of it (5 % of the largest |c_k| or more: strongly periodic systems mix
-// them, and where two exponents compete for one mode the second takes its next) are candidates, at the distance from the principal exponent s0 in the complex
-// plane with the frequency taken modulo 1 (the Floquet exponent is only known so), |Re| + |Im mod
-// 1|: the periodic terms move an exponent a little from its averaged eigenvalue, not to another
-// mode's. A tenth of the share the mode lacks is added: two modes whose frequencies coincide
+// them, and where two exponents compete for one mode the second takes its next) are candidates,
+// at the distance from the principal exponent s0 in the complex plane with the frequency taken
+// modulo 1 (the Floquet exponent is only known so), |Re| + |Im mod 1|: the periodic terms move an
+// exponent a little from its averaged eigenvalue, not to another mode's. A tenth of the share the mode lacks is added: two modes whose frequencies coincide
 // modulo 1 (1F at 1.11 and the conjugate of 2F at 2.89 per rev: a 4/rev combination) are told
 // apart by the eigenvector. Infinite for the modes that are not candidates.
 Eigen::VectorXd mode_distances(const Eigen::PartialPivLU<Eigen::MatrixXcd>& V, const Eigen::VectorXcd& values,

@@ -5,7 +5,9 @@
 //  - hover_point_full: coupled equilibrium (momentum inflow) + every eigenvalue of the full system;
 //  - hover_point_modal: the same with a 6-mode + 1 axial-mode basis;
 //  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg, full (modal:0) or 6 + 1 mode
-//    (modal:1) stability, on 1 and 2 threads;
+//    (modal:1) stability, on 1 and 2 threads, each point from the undeformed blade;
+//  - collective_sweep_40_continuation/threads/modal: the same sweep by continuation
+//    (analysis::hover_continuation: each equilibrium started from the previous one);
 //  - hover_equilibrium / stability_full / stability_modal: the two steps of a point apart (the
 //    stability at the 8 deg equilibrium);
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
@@ -88,6 +90,22 @@ void BM_collective_sweep_40(benchmark::State& state) {
   }
 }
 
+// The same sweep by continuation (analysis::hover_continuation): each equilibrium from the last.
+void BM_collective_sweep_40_continuation(benchmark::State& state) {
+  std::vector<analysis::HoverOptions> points;
+  for (int i = 0; i < 40; ++i) points.push_back(collective(12.0 * i / 39.0));
+  analysis::StabilityOptions so;
+  if (state.range(1) == 1) {
+    so.method = analysis::StabilityMethod::modal;
+    so.modes = 6;
+    so.axial_modes = 1;
+  }
+  for (auto _ : state) {
+    const auto r = analysis::hover_continuation(composite_case(), points, so, int(state.range(0)));
+    benchmark::DoNotOptimize(r.back().analysis.equilibrium.ct_over_sigma);
+  }
+}
+
 struct Equilibrium {
   std::optional<beam::BladeModel> model;
   Eigen::VectorXd q;
@@ -157,6 +175,11 @@ void BM_tangents_fd(benchmark::State& state) {
 BENCHMARK(BM_hover_point_full)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_hover_point_modal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_collective_sweep_40)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "modal"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_collective_sweep_40_continuation)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)

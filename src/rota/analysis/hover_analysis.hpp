@@ -4,6 +4,9 @@
 #include "rota/analysis/aeroelastic_stability.hpp"
 #include "rota/analysis/hover_equilibrium.hpp"
 
+#include <string>
+#include <vector>
+
 namespace rota::analysis {
 
 struct HoverAnalysis {
@@ -13,5 +16,21 @@ struct HoverAnalysis {
 
 HoverAnalysis hover_analysis(const beam::StructuralCase& c, const HoverOptions& hover,
                              const StabilityOptions& stability);
+
+// One point of a hover sweep by continuation.
+struct HoverSweepPoint {
+  bool ok = false;
+  std::string error;  // why not, when !ok (a ConvergenceError's message)
+  HoverAnalysis analysis;
+};
+
+// A sweep of one blade in hover (a collective or thrust sweep: points[k] the options of point k)
+// by continuation: each equilibrium starts from the converged one before it (HoverStart; from
+// the undeformed blade when that fails or at a run's first point). On `threads` threads the
+// points are cut into as many contiguous runs, each continued on its own, so the results depend
+// on the thread count only to the equilibrium's tolerance. A point that does not converge is
+// recorded and the next starts afresh.
+std::vector<HoverSweepPoint> hover_continuation(const beam::StructuralCase& c, const std::vector<HoverOptions>& points,
+                                                const StabilityOptions& stability, int threads = 1);
 
 }  // namespace rota::analysis

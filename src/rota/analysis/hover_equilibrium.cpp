@@ -95,9 +95,12 @@ double rigid_blade_collective_deg(const beam::StructuralCase& c, double target, 
   return theta75 / kDeg - beam::pretwist_at(c.blade.pretwist, r75).first / kDeg;
 }
 
-HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& options) {
+namespace {
+
+HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& options) {
   HoverResult out;
-  const double sigma = rotor_parameters(beam::BladeModel(c)).solidity;
+  const beam::BladeModel undeformed(c);
+  const double sigma = rotor_parameters(undeformed).solidity;
   HoverOptions o = options;
   if (o.thrust_coefficient) o.ct_over_sigma = *o.thrust_coefficient / sigma;
   // With a thrust target the momentum inflow is known beforehand, sqrt(C_T / 2): it is then not an
@@ -111,15 +114,28 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
   // starting inflow: momentum theory with the rigid-blade thrust of the pitch at 0.75 R
   double lam = o.prescribed_inflow;
   if (trim && o.inflow != InflowModel::prescribed) lam = aero::momentum_inflow(*o.ct_over_sigma * sigma);
-  if (u.inflow) {
-    const double th75 = theta * kDeg + beam::pretwist_at(c.blade.pretwist, 0.75 * c.rotor.radius).first;
-    // 2 lambda^2 = sigma (a / 2)(theta_75 / 3 - lambda / 2), odd in the pitch
+  // 2 lambda^2 = sigma (a / 2)(theta_75 / 3 - lambda / 2), odd in the pitch
+  auto rigid_inflow = [&](double collective_deg) {
+    const double th75 = collective_deg * kDeg + beam::pretwist_at(c.blade.pretwist, 0.75 * c.rotor.radius).first;
     const double k = sigma * a / 4.0, th = std::abs(th75);
-    lam = std::copysign((-k + std::sqrt(k * k + 16.0 * k * th / 3.0)) / 4.0, th75);
-  }
+    return std::copysign((-k + std::sqrt(k * k + 16.0 * k * th / 3.0)) / 4.0, th75);
+  };
+  if (u.inflow) lam = rigid_inflow(theta);
 
+  // A neighbour's solution (continuation) starts the static pre-solve. Its inflow is moved by
+  // the rigid-blade change between the two collectives: the neighbour's own would leave the
+  // momentum equation far from met, and the Newton step then trades the blade's residual for it.
+  const bool warm = o.start && o.start->q.size() == undeformed.dofs() && o.start->q.allFinite();
+  if (warm) {
+    if (u.inflow) lam = o.start->inflow + rigid_inflow(theta) - rigid_inflow(o.start->collective_deg);
+    if (u.collective) theta = o.start->collective_deg;
+  }
   beam::BladeModel model = model_at(c, theta, lam);
-  StaticResult first = solve_static(model, o.static_options);
+  // the static pre-solve at the starting inflow: from the neighbour's deflections when there is one
+  // (a few Newton steps instead of the climb from the undeformed blade)
+  StaticOptions so = o.static_options;
+  if (warm) so.start = o.start->q;
+  StaticResult first = solve_static(model, so);
   Eigen::VectorXd q = first.q;
   const int n = model.dofs(), m = u.extra();
   const double force_scale = std::max(model.static_residual(Eigen::VectorXd::Zero(n)).norm(), 1e-300);
@@ -232,6 +248,20 @@ HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& optio
   out.max_angle_of_attack_deg = loads.max_angle_of_attack / kDeg;
   out.model = std::move(model);
   return out;
+}
+
+}  // namespace
+
+HoverResult solve_hover(const beam::StructuralCase& c, const HoverOptions& options) {
+  if (!options.start) return solve_from(c, options);
+  try {
+    return solve_from(c, options);
+  } catch (const ConvergenceError&) {
+    // the neighbour was too far (a fold, a jump in the parameter): from the undeformed blade
+    HoverOptions cold = options;
+    cold.start.reset();
+    return solve_from(c, cold);
+  }
 }
 
 }  // namespace rota::analysis

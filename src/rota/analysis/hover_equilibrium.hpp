@@ -16,6 +16,15 @@ enum class InflowModel {
   linear,      // Drees-type first harmonic; in hover identical to `momentum`
 };
 
+// A converged neighbour to start from (continuation along a sweep): its dofs, inflow and
+// collective. The static pre-solve starts from its deflections, at its inflow moved by the
+// rigid-blade change between the collectives.
+struct HoverStart {
+  Eigen::VectorXd q;
+  double inflow = 0.0;
+  double collective_deg = 0.0;  // used as the start when the collective is trimmed
+};
+
 struct HoverOptions {
   std::optional<double> collective_deg;  // given collective (root pitch, degrees), or
   std::optional<double> ct_over_sigma;   // the collective trimmed to this C_T / sigma, or
@@ -26,6 +35,7 @@ struct HoverOptions {
   StaticOptions static_options{60, 1e-4, 64};
   int max_iterations = 40;               // coupled Newton iterations
   double tolerance = 1e-9;               // |R| relative to the load scale; C_T to 1e-12
+  std::optional<HoverStart> start;       // none: from the undeformed blade, through the static pre-solve
 };
 
 struct HoverResult {

@@ -132,19 +132,20 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   return out;
 }
 
-}  // namespace
-
-StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions& o) {
+// From q = start (zero: the undeformed blade, where the first tangent is the force scale's).
+StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOptions& o, const Eigen::VectorXd& start) {
   beam::BladeModel model = model_in;
   StaticResult res;
   const int n = model.dofs();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q = start;
+  const bool from_zero = start.isZero(0.0);
   model.set_load_factor(1.0);
   // force scale: the full load on the undeformed blade, and the elastic forces of a unit-size
   // deflection so that an unloaded blade still has a meaningful tolerance
-  const Eigen::VectorXd R0 = model.static_residual(q);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd R0 = model.static_residual(zero);
   const double load_norm = R0.norm();
-  const Eigen::MatrixXd K0 = model.stiffness(q);
+  const Eigen::MatrixXd K0 = model.stiffness(zero);
   const double force_scale = std::max(load_norm, 1e-12 * K0.diagonal().cwiseAbs().maxCoeff());
   BandedLU lu(element_band_ordering(model));
   Eigen::VectorXd R;  // at the last Newton iterate
@@ -154,7 +155,7 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
     const double target = std::min(1.0, done + step);
     model.set_load_factor(target);
     Eigen::VectorXd trial = q;
-    const bool first = done == 0.0 && target == 1.0;  // from q = 0 at the full load: R0, K0 hold
+    const bool first = from_zero && done == 0.0 && target == 1.0;  // from q = 0 at the full load: R0, K0 hold
     const StepOutcome s = newton(model, trial, force_scale, o, res.residual_history, lu, first ? &R0 : nullptr,
                                  first ? &K0 : nullptr, R);
     res.iterations += s.iterations;
@@ -165,6 +166,7 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
       step = std::min(2.0 * step, 1.0 - done > 0 ? 1.0 - done : 1.0);
     } else {
       step *= 0.5;
+      if (!from_zero) throw ConvergenceError("static equilibrium: no convergence from the given start");
       if (step < 1.0 / o.max_load_steps) {
         std::string hist;
         for (double h : res.residual_history) hist += fmt::format(" {:.3e}", h);
@@ -181,6 +183,20 @@ StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions&
   res.stations = model.deflections(q);
   res.tip = res.stations.back();
   return res;
+}
+
+}  // namespace
+
+StaticResult solve_static(const beam::BladeModel& model_in, const StaticOptions& o) {
+  const bool warm = o.start.size() == model_in.dofs() && o.start.allFinite();
+  if (warm) {
+    try {
+      return solve_static_from(model_in, o, o.start);
+    } catch (const ConvergenceError&) {
+      // too far from the start: from the undeformed blade
+    }
+  }
+  return solve_static_from(model_in, o, Eigen::VectorXd::Zero(model_in.dofs()));
 }
 
 }  // namespace rota::analysis

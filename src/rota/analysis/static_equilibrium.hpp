@@ -12,6 +12,9 @@ struct StaticOptions {
   int max_iterations = 60;      // Newton iterations per load step
   double tolerance = 1e-9;      // on |R| relative to the reference force scale
   int max_load_steps = 64;      // the load may be split down to 1/64
+  // A start (a neighbouring equilibrium, for continuation): Newton from it at the full load; when
+  // that fails, from the undeformed blade with load steps. Empty: from the undeformed blade.
+  Eigen::VectorXd start;
 };
 
 struct StaticResult {

@@ -56,7 +56,7 @@ void print_flight(const BladeRun& run, const analysis::ForwardFlightResult& r, c
     std::cout << fmt::format("{:>4} {:>14.6g} {:>14.6g} {:>14.6g} {:>14.6e}\n", kLoadNames[k], h.cosine(k), h.sine(k),
                              h.amplitude()(k), h.amplitude()(k) / s);
   }
-  std::cout << fmt::format("vibration objective J = {:.6e}\n", io::vibration_objective(r));
+  std::cout << fmt::format("vibration objective J = {:.6e}\n", analysis::vibration_objective(r));
   if (!fl) return;
   std::cout << fmt::format("\nFloquet stability ({} RK4 steps per rev): characteristic exponents per rev, least damped first\n",
                            fl->steps_per_rev);
@@ -201,7 +201,7 @@ analysis::SweepPoint flight_point(const BladeRun& run, bool floquet) {
   const rotor::Load6 a = r.hub.harmonic(r.hub.blades).amplitude();
   for (int k = 0; k < 6; ++k)
     p.scalars.push_back({std::string(kLoadNames[k]) + "_nbrev", a(k) / (k < 3 ? r.force_scale : r.moment_scale)});
-  p.scalars.push_back({"objective", io::vibration_objective(r)});
+  p.scalars.push_back({"objective", analysis::vibration_objective(r)});
   if (!floquet) return p;
   analysis::FloquetOptions fo;
   fo.steps_per_rev = run.spec.flight.floquet_steps;

@@ -116,7 +116,7 @@ CompositePoint composite_point(const std::vector<std::pair<std::string, double>>
   fo.steps_per_rev = spec.flight.floquet_steps;
   fo.coefficient_samples = spec.flight.floquet_samples;
   p.floquet = analysis::floquet_stability(*p.flight.blade, p.flight.controls, 0.3, p.flight.response, fo);
-  p.objective = io::vibration_objective(p.flight);
+  p.objective = analysis::vibration_objective(p.flight);
   return p;
 }
 

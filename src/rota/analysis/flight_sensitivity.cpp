@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "rota/core/error.hpp"
-#include "rota/io/flight_output.hpp"  // the vibration objective's one definition
 
 namespace rota::analysis {
 namespace {
@@ -194,7 +193,7 @@ FlightOutputs flight_outputs(const ForwardFlightResult& r) {
   const rotor::HubLoadHarmonic& h = r.hub.harmonic(r.hub.blades);
   o.hub_cos << h.cosine.head<3>() / r.force_scale, h.cosine.tail<3>() / r.moment_scale;
   o.hub_sin << h.sine.head<3>() / r.force_scale, h.sine.tail<3>() / r.moment_scale;
-  o.objective = io::vibration_objective(r);
+  o.objective = vibration_objective(r);
   return o;
 }
 

@@ -50,7 +50,7 @@ struct FlightOutputs {
   double thrust_coefficient = 0.0;  // C_T
   double flap_1c = 0.0, flap_1s = 0.0;  // tip flapping harmonics / (R - e)
   rotor::Load6 hub_cos = rotor::Load6::Zero(), hub_sin = rotor::Load6::Zero();  // N_b/rev, / (m0 Omega^2 R^2 [R])
-  double objective = 0.0;           // io::vibration_objective
+  double objective = 0.0;           // vibration_objective
 
   static constexpr int kSize = 5 + 3 + 12 + 1;
   // collective, cyclic_cos, cyclic_sin, shaft_angle, inflow, thrust_coefficient, flap_1c, flap_1s,

@@ -437,4 +437,11 @@ ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const ro
   return out;
 }
 
+double vibration_objective(const ForwardFlightResult& r) {
+  const rotor::Load6 a = r.hub.harmonic(r.hub.blades).amplitude();
+  double f = 0.0, m = 0.0;
+  for (int k = 0; k < 3; ++k) f += std::pow(a(k) / r.force_scale, 2), m += std::pow(a(3 + k) / r.moment_scale, 2);
+  return std::sqrt(f) + std::sqrt(m);
+}
+
 }  // namespace rota::analysis

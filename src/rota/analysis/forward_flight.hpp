@@ -52,6 +52,10 @@ struct ForwardFlightResult {
   std::vector<double> trim_residual_history; // max |trim equations|
 };
 
+// The vibration objective of MODEL.md 10.4 in its default form: the N_b/rev hub shears and
+// moments, nondimensional, J = sqrt(Fx^2 + Fy^2 + Fz^2) + sqrt(Mx^2 + My^2 + Mz^2).
+double vibration_objective(const ForwardFlightResult& r);
+
 // Throws ConvergenceError when the coupled trim and response cannot be found.
 ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const rotor::FlightCondition& fc,
                                          const ForwardFlightOptions& o = {});

@@ -43,13 +43,6 @@ rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r) {
 }
 
 
-double vibration_objective(const analysis::ForwardFlightResult& r) {
-  const rotor::Load6 a = r.hub.harmonic(r.hub.blades).amplitude();
-  double f = 0.0, m = 0.0;
-  for (int k = 0; k < 3; ++k) f += std::pow(a(k) / r.force_scale, 2), m += std::pow(a(3 + k) / r.moment_scale, 2);
-  return std::sqrt(f) + std::sqrt(m);
-}
-
 Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::FloquetResult* fl) {
   Json out;
   out["advance_ratio"] = r.condition.advance_ratio;
@@ -94,7 +87,7 @@ Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::
                       {"reference_mass_per_length", r.reference_mass_per_length},
                       {"force_scale", r.force_scale},
                       {"moment_scale", r.moment_scale},
-                      {"objective", vibration_objective(r)}};
+                      {"objective", analysis::vibration_objective(r)}};
   Json tip = Json::array();
   for (const analysis::TipSample& t : r.tip)
     tip.push_back({{"psi_deg", t.psi / kDeg}, {"lag", t.lag}, {"flap", t.flap}, {"twist", t.twist}});

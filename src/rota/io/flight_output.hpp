@@ -10,10 +10,6 @@
 
 namespace rota::io {
 
-// The vibration objective of MODEL.md 10.4 in its default form: the N_b/rev hub shears and
-// moments, nondimensional, J = sqrt(Fx^2 + Fy^2 + Fz^2) + sqrt(Mx^2 + My^2 + Mz^2).
-double vibration_objective(const analysis::ForwardFlightResult& r);
-
 // The mean hub loads in trim-coefficient form: by rho pi R^2 (Omega R)^2 and that times R.
 rotor::Load6 hub_coefficients(const analysis::ForwardFlightResult& r);
 

@@ -37,7 +37,7 @@ Json sensitivity_json(const analysis::FlightSensitivity& s) {
           {"units",
            "per unit of the parameter as written in the case; controls (collective, cyclic, shaft angle) in rad, "
            "inflow ratio, C_T, tip flapping / (R - e); N_b/rev hub loads (fixed frame) over m0 Omega^2 R^2 "
-           "(forces) and m0 Omega^2 R^3 (moments); objective = io::vibration_objective"},
+           "(forces) and m0 Omega^2 R^3 (moments); objective = analysis::vibration_objective"},
           {"baseline", named(s.baseline)},
           {"setup_s", s.setup_seconds},
           {"wall_time_s", s.seconds},

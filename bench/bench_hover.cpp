@@ -66,16 +66,22 @@ void BM_hover_point_modal(benchmark::State& state) {
   }
 }
 
-void BM_collective_sweep_40(benchmark::State& state) {
-  std::vector<double> values;
-  for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
-  const beam::StructuralCase& c = composite_case();
+// The sweeps' stability: full (second argument 0) or 6 + 1 modes (1).
+analysis::StabilityOptions sweep_stability(const benchmark::State& state) {
   analysis::StabilityOptions so;
   if (state.range(1) == 1) {
     so.method = analysis::StabilityMethod::modal;
     so.modes = 6;
     so.axial_modes = 1;
   }
+  return so;
+}
+
+void BM_collective_sweep_40(benchmark::State& state) {
+  std::vector<double> values;
+  for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
+  const beam::StructuralCase& c = composite_case();
+  const analysis::StabilityOptions so = sweep_stability(state);
   for (auto _ : state) {
     const auto points = analysis::run_sweep(
         values,
@@ -94,12 +100,7 @@ void BM_collective_sweep_40(benchmark::State& state) {
 void BM_collective_sweep_40_continuation(benchmark::State& state) {
   std::vector<analysis::HoverOptions> points;
   for (int i = 0; i < 40; ++i) points.push_back(collective(12.0 * i / 39.0));
-  analysis::StabilityOptions so;
-  if (state.range(1) == 1) {
-    so.method = analysis::StabilityMethod::modal;
-    so.modes = 6;
-    so.axial_modes = 1;
-  }
+  const analysis::StabilityOptions so = sweep_stability(state);
   for (auto _ : state) {
     const auto r = analysis::hover_continuation(composite_case(), points, so, int(state.range(0)));
     benchmark::DoNotOptimize(r.back().analysis.equilibrium.ct_over_sigma);

@@ -52,7 +52,16 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
 }  // namespace
 
 analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
-  const analysis::HoverAnalysis h = analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
+  analysis::SweepState none;
+  return hover_sweep_point_continued(run, none);
+}
+
+// By continuation: the equilibrium started from the previous point's (HoverStart in `state`).
+analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::SweepState& state) {
+  analysis::HoverOptions o = run.spec.aero.hover;
+  if (const auto* start = std::any_cast<analysis::HoverStart>(&state)) o.start = *start;
+  const analysis::HoverAnalysis h = analysis::hover_analysis(run.structure, o, run.spec.aero.stability);
+  state = analysis::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
   const analysis::HoverResult& e = h.equilibrium;
   const beam::NodeDeflection& t = e.equilibrium.tip;
   analysis::SweepPoint p;

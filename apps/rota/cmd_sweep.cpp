@@ -38,13 +38,18 @@ std::vector<SweepPoint> solve(const Sweep& s) {
   const std::string& file = s.options.case_file;
   // Each point re-reads the whole edited case, so that everything derived from the parameter
   // (a section's stiffness, a uniform blade's tuning) follows it.
-  auto point = [&s, &file](double value) {
+  auto edited = [&s, &file](double value) {
     BladeRun run = parse_blade_run(io::with_parameter(s.nominal.text, file, s.options.param, value), file);
     run.structure = s.analysis.structure(run.c, run.spec);
-    return s.analysis.point(run);
+    return run;
   };
   auto progress = progress_reporter("sweep");
   const QuietLogs quiet;
+  if (s.analysis.continued) {  // by continuation: a thread's points in order, each from the last
+    auto point = [&](double value, analysis::SweepState& state) { return s.analysis.continued(edited(value), state); };
+    return analysis::run_sweep_continued(s.values, point, s.options.threads, progress);
+  }
+  auto point = [&](double value) { return s.analysis.point(edited(value)); };
   return analysis::run_sweep(s.values, point, s.options.threads, progress);
 }
 

@@ -13,7 +13,8 @@ const std::vector<SweepAnalysis>& sweep_analyses() {
   static const std::vector<SweepAnalysis> table = {
       {"trim", "forward flight: trim, response, hub loads", "flight", trim_sweep_point, io::aeroelastic_case},
       {"floquet", "forward flight: trim and Floquet stability", "", floquet_sweep_point, io::aeroelastic_case, true},
-      {"hover", "hover equilibrium and stability", "hover", hover_sweep_point, io::aeroelastic_case},
+      {"hover", "hover equilibrium and stability", "hover", hover_sweep_point, io::aeroelastic_case, false,
+       hover_sweep_point_continued},
       {"modes", "free vibration about the static equilibrium", "", modes_sweep_point},
       {"static", "static equilibrium: tip deflections", "", static_sweep_point},
   };

@@ -39,6 +39,9 @@ struct SweepAnalysis {
   Structure structure = [](const io::Case& c, const io::BladeSpec& s) { return io::structural_case(c, s); };
   // follow the eigenvalues across the sweep by their labels first (analysis::track_modes)
   bool follow_labels = false;
+  // when set, the sweep runs by continuation (analysis::run_sweep_continued): each point of a
+  // thread's run started from its predecessor's solution
+  std::function<analysis::SweepPoint(const BladeRun&, analysis::SweepState&)> continued;
 };
 
 // Every analysis, the defaults by key first.
@@ -55,6 +58,7 @@ analysis::SweepPoint modes_sweep_point(const BladeRun& run);
 // `hover`: the lowest 12 eigenvalues of the hover stability with their eigenvectors; scalars
 // collective_deg, ct_over_sigma, inflow, tip_u1, tip_u2, tip_u3, tip_twist, stable (1 or 0).
 analysis::SweepPoint hover_sweep_point(const BladeRun& run);
+analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::SweepState& state);
 // `trim`: no eigenvalues; scalars collective_deg, cyclic_cos_deg, cyclic_sin_deg, shaft_angle_deg,
 // inflow, ct_over_sigma, the nondimensional N_b/rev hub loads Fx..Mz_nbrev and objective.
 analysis::SweepPoint trim_sweep_point(const BladeRun& run);

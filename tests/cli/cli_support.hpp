@@ -37,6 +37,21 @@ inline Output run_rota(const std::string& args, const fs::path& dir) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+// A small valid forward-flight case (a uniform soft-in-plane blade, mu = 0.25, propulsive trim)
+// for the flight commands' tests.
+inline const std::string kFlight = R"(rota: 1
+units: SI
+rotor: {blades: 4, radius: 4.91, rpm: 425}
+blade:
+  elements: 5
+  stations: [{r: 0, properties: {EA: 1.0e8, GJ: 44809.3, EI_flap: 74267.6, EI_lag: 225086.0, mass: 6.46, k_m1: 0.0, k_m2: 0.12275}}]
+aero: {solidity: 0.07, lock_number: 5.5}
+flight:
+  advance_ratio: 0.25
+  trim: propulsive
+solution: {modes: 5, harmonics: 4}
+)";
+
 // A command-line test with a scratch directory of its own (named after the fixture and the process,
 // removed afterwards) in which `rota` runs and the cases are written.
 class CliTest : public ::testing::Test {

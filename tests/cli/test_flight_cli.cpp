@@ -15,19 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rota::test;
 
-// A valid forward-flight case; the line numbers below refer to it.
-const std::string kFlight = R"(rota: 1
-units: SI
-rotor: {blades: 4, radius: 4.91, rpm: 425}
-blade:
-  elements: 5
-  stations: [{r: 0, properties: {EA: 1.0e8, GJ: 44809.3, EI_flap: 74267.6, EI_lag: 225086.0, mass: 6.46, k_m1: 0.0, k_m2: 0.12275}}]
-aero: {solidity: 0.07, lock_number: 5.5}
-flight:
-  advance_ratio: 0.25
-  trim: propulsive
-solution: {modes: 5, harmonics: 4}
-)";
+// kFlight (cli_support.hpp): a valid forward-flight case; the line numbers below refer to it.
 
 class FlightCli : public CliTest {
  protected:

@@ -15,20 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rota::test;
 
-// A small forward-flight case (the one of test_flight_cli.cpp); line numbers below refer to it.
-const std::string kFlight = R"(rota: 1
-units: SI
-rotor: {blades: 4, radius: 4.91, rpm: 425}
-blade:
-  elements: 5
-  stations: [{r: 0, properties: {EA: 1.0e8, GJ: 44809.3, EI_flap: 74267.6, EI_lag: 225086.0, mass: 6.46, k_m1: 0.0, k_m2: 0.12275}}]
-aero: {solidity: 0.07, lock_number: 5.5}
-flight:
-  advance_ratio: 0.25
-  weight_coefficient: 0.005
-  trim: propulsive
-solution: {modes: 5, harmonics: 4}
-)";
+// The small forward-flight case of cli_support.hpp with its weight coefficient written (to be a
+// parameter it must be in the file); line numbers below refer to it.
+const std::string kWeighed = replace(kFlight, "  trim: propulsive\n", "  weight_coefficient: 0.005\n  trim: propulsive\n");
 
 class SensitivityCli : public CliTest {
  protected:
@@ -38,7 +27,7 @@ class SensitivityCli : public CliTest {
 TEST_F(SensitivityCli, TrimWritesTheDerivativesOfEachParameter) {
   const fs::path out = dir_ / "s";
   const Output o = rota("trim --sensitivity blade.stations.0.properties.EI_flap --sensitivity flight.weight_coefficient " +
-                        write("s.yaml", kFlight) + " --threads 2 --json -o '" + out.string() + "' --no-plots");
+                        write("s.yaml", kWeighed) + " --threads 2 --json -o '" + out.string() + "' --no-plots");
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   const auto& s = j["sensitivities"];
@@ -60,18 +49,18 @@ TEST_F(SensitivityCli, TrimWritesTheDerivativesOfEachParameter) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')).substr(0, 32), "parameter,value,step,collective,");
   EXPECT_NE(csv.find("\nflight.weight_coefficient,0.005,"), std::string::npos) << csv;
   // the same run's table
-  const Output t = rota("trim --sensitivity flight.weight_coefficient " + write("t.yaml", kFlight));
+  const Output t = rota("trim --sensitivity flight.weight_coefficient " + write("t.yaml", kWeighed));
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.out.find("Sensitivities (direct"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("p1: flight.weight_coefficient = 0.005"), std::string::npos) << t.out;
 }
 
 TEST_F(SensitivityCli, APathNotInTheCaseIsAnInputErrorAtItsLine) {
-  const Output r = rota("trim --sensitivity blade.stations.0.properties.EI_flop " + write("bad.yaml", kFlight));
+  const Output r = rota("trim --sensitivity blade.stations.0.properties.EI_flop " + write("bad.yaml", kWeighed));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("bad.yaml:6:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("EI_flop"), std::string::npos) << r.err;
-  const Output m = rota("trim --sensitivity flight.weight_coefficient --sensitivity-method secant " + write("m.yaml", kFlight));
+  const Output m = rota("trim --sensitivity flight.weight_coefficient --sensitivity-method secant " + write("m.yaml", kWeighed));
   EXPECT_EQ(m.code, 2) << m.err;
 }
 

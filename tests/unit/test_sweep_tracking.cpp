@@ -297,3 +297,37 @@ TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
   EXPECT_DOUBLE_EQ(by_shape[0].imag_per_rev[1], 1.1);
   EXPECT_DOUBLE_EQ(by_shape[1].imag_per_rev[1], 0.6);
 }
+
+// Continuation: each thread's run of values in order, each point handed its predecessor's state;
+// a failed point hands on nothing; the runs split the values into contiguous blocks.
+TEST(SweepContinuation, PointsReceiveTheirPredecessorsStateWithinEachRun) {
+  std::vector<double> values;
+  for (int k = 0; k < 10; ++k) values.push_back(k);
+  for (int threads : {1, 2, 3}) {
+    const auto points = analysis::run_sweep_continued(
+        values,
+        [](double v, analysis::SweepState& state) {
+          const double* before = std::any_cast<double>(&state);
+          SweepPoint p;
+          p.scalars = {{"previous", before ? *before : -1.0}};
+          if (v == 6) throw ConvergenceError("no convergence at 6");
+          state = v;
+          return p;
+        },
+        threads);
+    ASSERT_EQ(points.size(), values.size());
+    for (int k = 0; k < 10; ++k) {
+      const int start = int(10 * [&] {  // the first value of k's run
+        for (int w = threads - 1; w >= 0; --w)
+          if (k >= 10 * w / threads) return double(w) / threads;
+        return 0.0;
+      }());
+      if (k == 6) {
+        EXPECT_FALSE(points[6].ok);
+        continue;
+      }
+      const double expected = (k == start || k == 7) ? -1.0 : k - 1.0;  // 7 follows the failure
+      EXPECT_EQ(analysis::scalar(points[std::size_t(k)], "previous"), expected) << threads << " threads, point " << k;
+    }
+  }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <numeric>
@@ -45,23 +46,26 @@ int worker_count(int threads, int points) {
 
 }  // namespace
 
-std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::function<SweepPoint(double)>& point,
-                                  int threads, const std::function<void(int, int)>& progress) {
-  const int n = int(values.size());
-  std::vector<SweepPoint> out(values.size());
-  std::atomic<int> next{0};
+namespace {
+
+// Solves the points handed out by next(w) (the index of worker w's next point, -1 when it has no
+// more) on `workers` threads, the calling thread one of them, solve(k, w) each; progress after
+// every point, never two at once. The first exception that is not a point's own failure stops
+// the handing out and is rethrown once the running points end.
+void drive(int n, int workers, const std::function<int(int)>& next, const std::function<void(int, int)>& solve,
+           const std::function<void(int, int)>& progress) {
   std::mutex report;  // guards `done`, `fatal` and the progress calls
+  std::atomic<bool> stop{false};
   int done = 0;
   std::exception_ptr fatal;
-  // Each worker takes the next unsolved point, so that slow points do not hold up a batch.
-  auto work = [&] {
-    for (int k; (k = next++) < n;) {
+  auto work = [&](int w) {
+    for (int k; !stop && (k = next(w)) >= 0;) {
       try {
-        out[std::size_t(k)] = solve_point(point, values[std::size_t(k)]);
+        solve(k, w);
       } catch (...) {
         const std::lock_guard lock(report);
         if (!fatal) fatal = std::current_exception();
-        next = n;
+        stop = true;
         return;
       }
       const std::lock_guard lock(report);
@@ -70,10 +74,44 @@ std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < worker_count(threads, n); ++w) pool.emplace_back(work);
-  work();  // the calling thread is one of the workers
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
   for (std::thread& t : pool) t.join();
   if (fatal) std::rethrow_exception(fatal);
+}
+
+}  // namespace
+
+std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::function<SweepPoint(double)>& point,
+                                  int threads, const std::function<void(int, int)>& progress) {
+  const int n = int(values.size());
+  std::vector<SweepPoint> out(values.size());
+  // Each worker takes the next unsolved point, so that slow points do not hold up a batch.
+  std::atomic<int> next{0};
+  drive(
+      n, worker_count(threads, n), [&](int) { const int k = next++; return k < n ? k : -1; },
+      [&](int k, int) { out[std::size_t(k)] = solve_point(point, values[std::size_t(k)]); }, progress);
+  return out;
+}
+
+std::vector<SweepPoint> run_sweep_continued(const std::vector<double>& values, const ContinuedPoint& point,
+                                            int threads, const std::function<void(int, int)>& progress) {
+  const int n = int(values.size()), workers = worker_count(threads, n);
+  std::vector<SweepPoint> out(values.size());
+  // worker w: the run [n w / W, n (w + 1) / W), in order, each point handed its predecessor's state
+  std::vector<int> cursor(std::size_t(workers), 0);
+  std::vector<SweepState> state(std::size_t(workers), SweepState{});
+  for (int w = 0; w < workers; ++w) cursor[std::size_t(w)] = int(std::int64_t(n) * w / workers);
+  auto next = [&](int w) {
+    const int k = cursor[std::size_t(w)]++;
+    return k < int(std::int64_t(n) * (w + 1) / workers) ? k : -1;
+  };
+  auto solve = [&](int k, int w) {
+    SweepState& s = state[std::size_t(w)];
+    out[std::size_t(k)] = solve_point([&](double v) { return point(v, s); }, values[std::size_t(k)]);
+    if (!out[std::size_t(k)].ok) s.reset();  // the next point starts afresh
+  };
+  drive(n, workers, next, solve, progress);
   return out;
 }
 

@@ -5,6 +5,7 @@
 // No I/O here: the caller says how to solve one point (apps/rota/cmd_sweep.cpp edits and re-reads
 // the case file) and writes the result (io/sweep_output.hpp).
 #include <Eigen/Dense>
+#include <any>
 #include <functional>
 #include <string>
 #include <utility>
@@ -46,6 +47,18 @@ struct SweepBranch {
 // but never two at once. `point` must be safe to call concurrently.
 std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::function<SweepPoint(double)>& point,
                                   int threads = 0, const std::function<void(int done, int total)>& progress = {});
+
+// What a point hands on to the next point of its run in a sweep by continuation (a converged
+// equilibrium to start from); empty at a run's first point and after a failed point.
+using SweepState = std::any;
+using ContinuedPoint = std::function<SweepPoint(double value, SweepState& state)>;
+
+// run_sweep by continuation: the values cut into one contiguous run per thread, each solved in
+// order, point(value, state) reading its predecessor's state and leaving its own. Failures and
+// exceptions as run_sweep. The results depend on the thread count only as far as the point's
+// solution depends on its start (to its solver's tolerance).
+std::vector<SweepPoint> run_sweep_continued(const std::vector<double>& values, const ContinuedPoint& point,
+                                            int threads = 0, const std::function<void(int done, int total)>& progress = {});
 
 // The names of the scalars of the converged points, in order of first appearance.
 std::vector<std::string> scalar_names(const std::vector<SweepPoint>& points);

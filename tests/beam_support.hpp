@@ -4,6 +4,7 @@
 // Timoshenko cantilever the static tests are checked against.
 #include <Eigen/Dense>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,35 @@ inline beam::StructuralCase uniform_blade(const beam::BeamSection& s, double roo
   c.blade.elements = elements;
   c.blade.stations = {{root_offset, s, "uniform"}};
   return c;
+}
+
+// The small pretwisted, preconed blade with a swept and drooped tip (4 + 1 elements, R = 2 m,
+// 400 rpm, 9 deg collective) on which the residual and its derivatives are checked: every
+// geometric term is nonzero. No aerodynamics: each test sets its own.
+inline beam::StructuralCase swept_test_blade(double precone_deg) {
+  beam::StructuralCase c;
+  c.rotor.radius = 2.0;
+  c.rotor.root_offset = 0.15;
+  c.rotor.rpm = 400;
+  c.rotor.precone_deg = precone_deg;
+  c.rotor.collective_deg = 9.0;
+  c.blade.elements = 4;
+  c.blade.pretwist = {{0.15, 0.0}, {2.0, -10.0}};
+  beam::EngineeringProperties ep;
+  ep.EA = 2e7, ep.GJ = 4e3, ep.EI_flap = 3e3, ep.EI_lag = 9e4, ep.mass = 2.0, ep.k_m1 = 0.01, ep.k_m2 = 0.03;
+  c.blade.stations = {{0.15, beam::from_engineering(ep), "s"}};
+  c.blade.tip = {0.25, 20.0, -8.0, 1};
+  return c;
+}
+
+// n numbers uniform in [-scale, scale], reproducible from the seed (states and directions of
+// the derivative checks).
+inline Eigen::VectorXd random_state(int n, double scale, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v(i) = u(gen);
+  return v;
 }
 
 // The node at arc length s from the root (throws when no node is there).

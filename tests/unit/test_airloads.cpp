@@ -8,6 +8,7 @@
 
 #include "rota/beam/aero_point.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "../beam_support.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -114,18 +115,7 @@ TEST(Airloads, ReverseFlowKeepsOnlyTheDragAgainstTheMotion) {
 // C: quadratic and square-root terms in the rates; step 1e-3 of rates ~100: truncation ~1e-10.
 // Tolerance 1e-6 for all three.
 TEST(Airloads, AerodynamicTangentsMatchCentralDifferences) {
-  StructuralCase c;
-  c.rotor.radius = 2.0;
-  c.rotor.root_offset = 0.15;
-  c.rotor.rpm = 400;
-  c.rotor.precone_deg = 2.0;
-  c.rotor.collective_deg = 9.0;
-  c.blade.elements = 4;
-  c.blade.pretwist = {{0.15, 0.0}, {2.0, -10.0}};
-  EngineeringProperties ep;
-  ep.EA = 2e7, ep.GJ = 4e3, ep.EI_flap = 3e3, ep.EI_lag = 9e4, ep.mass = 2.0, ep.k_m1 = 0.01, ep.k_m2 = 0.03;
-  c.blade.stations = {{0.15, from_engineering(ep), "s"}};
-  c.blade.tip = {0.25, 20.0, -8.0, 1};
+  StructuralCase c = test::swept_test_blade(2.0);
   c.aero = airfoil_input();
   c.aero.airfoil.semichord = 0.06;
   BladeModel model(c);

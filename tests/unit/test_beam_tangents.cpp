@@ -7,6 +7,7 @@
 
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "../beam_support.hpp"
 #include "rota/beam/point_tangents.hpp"
 
 using namespace rota;
@@ -54,13 +55,6 @@ StructuralCase swept_case() {
   return c;
 }
 
-Eigen::VectorXd random_state(int n, double scale, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q(i) = u(gen);
-  return q;
-}
 
 double rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
@@ -79,7 +73,7 @@ TEST(BeamTangents, PointTangentsEqualAutomaticDerivativeOfPointForces) {
   p.origin = {0.4, 0.01, -0.02};
   p.omega = {0.5, 2.0, 30.0};
   p.force = {1.0, 2.0, -3.0};
-  const Eigen::VectorXd kv = random_state(kLocals, 0.08, 7);
+  const Eigen::VectorXd kv = test::random_state(kLocals, 0.08, 7);
   Locals<double> k;
   for (int i = 0; i < kLocals; ++i) k[i] = kv(i);
   const PointTangents t = point_tangents(k, p, true);
@@ -113,7 +107,7 @@ TEST(BeamTangents, PointTangentsEqualAutomaticDerivativeOfPointForces) {
 TEST(BeamTangents, AssembledTangentsMatchCentralDifferences) {
   const BladeModel model(swept_case());
   const int n = model.dofs();
-  const Eigen::VectorXd q = random_state(n, 0.03, 11);
+  const Eigen::VectorXd q = test::random_state(n, 0.03, 11);
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
   const Tangents t = model.tangents(q);
   const double h = 1e-6;
@@ -161,7 +155,7 @@ TEST(BeamTangents, LinearFreeVibrationConservesEnergy) {
   Eigen::MatrixXd M = 0.5 * (t.M + t.M.transpose());
   M.diagonal().array() += 1e-6 * M.diagonal().maxCoeff();
   const Eigen::MatrixXd K = 0.5 * (t.K + t.K.transpose()), G = 0.5 * (t.C - t.C.transpose());
-  Eigen::VectorXd x = random_state(n, 1e-3, 5), v = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd x = test::random_state(n, 1e-3, 5), v = Eigen::VectorXd::Zero(n);
   auto energy = [&] { return 0.5 * v.dot(M * v) + 0.5 * x.dot(K * x); };
   const double E0 = energy();
   const double dt = 2e-4;

@@ -8,6 +8,7 @@
 #include "rota/beam/aero_point.hpp"
 #include "rota/beam/blade_element.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "../beam_support.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -15,18 +16,7 @@ using namespace rota::beam;
 namespace {
 
 StructuralCase swept_case() {
-  StructuralCase c;
-  c.rotor.radius = 2.0;
-  c.rotor.root_offset = 0.15;
-  c.rotor.rpm = 400;
-  c.rotor.precone_deg = 2.5;
-  c.rotor.collective_deg = 9.0;
-  c.blade.elements = 4;
-  c.blade.pretwist = {{0.15, 0.0}, {2.0, -10.0}};
-  EngineeringProperties ep;
-  ep.EA = 2e7, ep.GJ = 4e3, ep.EI_flap = 3e3, ep.EI_lag = 9e4, ep.mass = 2.0, ep.k_m1 = 0.01, ep.k_m2 = 0.03;
-  c.blade.stations = {{0.15, from_engineering(ep), "s"}};
-  c.blade.tip = {0.25, 20.0, -8.0, 1};
+  StructuralCase c = test::swept_test_blade(2.5);
   c.aero.enabled = true;
   c.aero.air_density = 1.2;
   c.aero.airfoil.semichord = 0.06;
@@ -37,13 +27,6 @@ StructuralCase swept_case() {
   return c;
 }
 
-Eigen::VectorXd random_vector(int n, double a, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-a, a);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v(i) = u(gen);
-  return v;
-}
 
 Eigen::Matrix<double, 6, 1> stacked(const RootLoads& r) {
   Eigen::Matrix<double, 6, 1> v;
@@ -66,7 +49,7 @@ TEST(BladeMotion, PitchAtTheCollectiveReproducesTheBuiltBlade) {
   in.advance_ratio = 0.3, in.inflow_ratio = 0.04, in.azimuth = 1.3;
   a.set_inflow(in), d.set_inflow(in);
   const int n = a.dofs();
-  const Eigen::VectorXd q = random_vector(n, 0.02, 1), qd = random_vector(n, 1.0, 2), qdd = random_vector(n, 30.0, 3);
+  const Eigen::VectorXd q = test::random_state(n, 0.02, 1), qd = test::random_state(n, 1.0, 2), qdd = test::random_state(n, 30.0, 3);
   const Eigen::VectorXd ra = a.residual(q, qd, qdd), rd = d.residual(q, qd, qdd);
   EXPECT_LT((ra - rd).cwiseAbs().maxCoeff(), 1e-11 * ra.cwiseAbs().maxCoeff());
   // and the templated evaluation gives the same residual as the element code
@@ -83,13 +66,13 @@ TEST(BladeMotion, DirectionalDerivativesMatchCentralDifferences) {
   m.set_inflow(in);
   m.set_pitch({0.12, 3.0, -250.0});
   const int n = m.dofs();
-  const Eigen::VectorXd q = random_vector(n, 0.02, 4), qd = random_vector(n, 1.0, 5), qdd = random_vector(n, 30.0, 6);
+  const Eigen::VectorXd q = test::random_state(n, 0.02, 4), qd = test::random_state(n, 1.0, 5), qdd = test::random_state(n, 30.0, 6);
   const int nd = 11;  // more than one chunk of directions
   Eigen::MatrixXd dq(n, nd), dqd(n, nd), dqdd(n, nd);
   for (int j = 0; j < nd; ++j) {
-    dq.col(j) = random_vector(n, 1.0, 10 + j);
-    dqd.col(j) = random_vector(n, 1.0, 40 + j) * (j % 3 == 1);
-    dqdd.col(j) = random_vector(n, 1.0, 70 + j) * (j % 3 == 2);
+    dq.col(j) = test::random_state(n, 1.0, 10 + j);
+    dqd.col(j) = test::random_state(n, 1.0, 40 + j) * (j % 3 == 1);
+    dqdd.col(j) = test::random_state(n, 1.0, 70 + j) * (j % 3 == 2);
   }
   const MotionEvaluation ev = m.evaluate_motion(q, qd, qdd, dq, dqd, dqdd);
   for (int j = 0; j < nd; ++j) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "rota/beam/blade_model.hpp"
+#include "../beam_support.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -14,18 +15,7 @@ using namespace rota::beam;
 namespace {
 
 StructuralCase loaded_case(bool tip_loads) {
-  StructuralCase c;
-  c.rotor.radius = 2.0;
-  c.rotor.root_offset = 0.15;
-  c.rotor.rpm = 400;
-  c.rotor.precone_deg = 2.0;
-  c.rotor.collective_deg = 9.0;
-  c.blade.elements = 4;
-  c.blade.pretwist = {{0.15, 0.0}, {2.0, -10.0}};
-  EngineeringProperties ep;
-  ep.EA = 2e7, ep.GJ = 4e3, ep.EI_flap = 3e3, ep.EI_lag = 9e4, ep.mass = 2.0, ep.k_m1 = 0.01, ep.k_m2 = 0.03;
-  c.blade.stations = {{0.15, from_engineering(ep), "s"}};
-  c.blade.tip = {0.25, 20.0, -8.0, 1};
+  StructuralCase c = test::swept_test_blade(2.0);
   if (tip_loads) {
     c.loads.tip_force = {5.0, -3.0, 8.0};
     c.loads.tip_moment = {0.7, 0.2, -0.4};
@@ -40,13 +30,6 @@ StructuralCase loaded_case(bool tip_loads) {
   return c;
 }
 
-Eigen::VectorXd random_state(int n, double scale, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q(i) = u(gen);
-  return q;
-}
 
 }  // namespace
 
@@ -59,7 +42,7 @@ TEST(StaticResidual, EqualsTheResidualAtRest) {
       model.set_inflow(in);
       model.set_load_factor(load);
       for (unsigned seed : {1u, 2u, 3u}) {
-        const Eigen::VectorXd q = random_state(model.dofs(), 0.02, seed);
+        const Eigen::VectorXd q = test::random_state(model.dofs(), 0.02, seed);
         const Eigen::VectorXd R = model.residual(q), Rs = model.static_residual(q);
         EXPECT_LE((R - Rs).norm(), 1e-12 * R.norm()) << "tip loads " << tip_loads << ", load " << load;
       }
@@ -72,7 +55,7 @@ TEST(StaticResidual, AirloadForceEqualsTheResultant) {
   in.inflow_ratio = 0.04;
   model.set_inflow(in);
   for (unsigned seed : {4u, 5u}) {
-    const Eigen::VectorXd q = random_state(model.dofs(), 0.02, seed);
+    const Eigen::VectorXd q = test::random_state(model.dofs(), 0.02, seed);
     const Eigen::Vector3d F = model.airload_resultant(q).force, Fa = model.airload_force(q);
     EXPECT_LE((F - Fa).norm(), 1e-12 * F.norm());
   }

@@ -11,7 +11,7 @@
 #include <complex>
 #include <cstdio>
 
-#include "../beam_support.hpp"
+#include "../rotor_support.hpp"
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/core/dense_eigen.hpp"
@@ -22,52 +22,6 @@ using namespace rota;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kRadius = 5.0, kMass = 30.0;
-
-// The modal blade of a case, its basis about the in-vacuo equilibrium (rotating, no air).
-rotor::ModalBlade modal_blade(const beam::StructuralCase& c, int modes, double damping = 0.0) {
-  beam::StructuralCase vacuum = c;
-  vacuum.aero.enabled = false;
-  const beam::BladeModel structure(vacuum);
-  const Eigen::VectorXd q_ref = analysis::solve_static(structure).q;
-  beam::BladeModel model(c);
-  rotor::ModalBasisOptions o;
-  o.modes = modes;
-  o.structural_damping = damping;
-  // the modes alone: the axial dofs as coordinates (the default) are stiff, 100s per rev (their
-  // frequencies set the explicit RK4 step), and linearization about these small responses does
-  // not need them
-  o.axial_dofs = false;
-  return rotor::ModalBlade(model, rotor::build_modal_basis(model, q_ref, o));
-}
-
-// The stiff blade on a spring-restrained flap hinge at the rotor axis of the hover closed-form
-// tests (test_hover_closed_form.cpp): rigid flap frequency nu per rev, Lock number gamma.
-beam::StructuralCase rigid_flapping_blade(double nu, double gamma) {
-  beam::EngineeringProperties ep;
-  ep.mass = kMass;
-  ep.EA = 1e11, ep.GJ = 1e9, ep.EI_flap = 1e10, ep.EI_lag = 1e10, ep.k_m1 = 0.02, ep.k_m2 = 0.02;
-  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.0, kRadius, 6, 300);
-  const double Om = c.rotor.omega(), Ib = kMass * std::pow(kRadius, 3) / 3.0;
-  c.blade.root.flap_hinge = beam::HingeInput{(nu * nu - 1.0) * Ib * Om * Om, 0.0};
-  c.aero.enabled = true;
-  c.aero.airfoil.semichord = 0.05;
-  c.aero.airfoil.drag_coefficient = 0.01;
-  c.aero.air_density = gamma * Ib / (c.aero.airfoil.lift_slope * 2.0 * 0.05 * std::pow(kRadius, 4));
-  return c;
-}
-
-// An elastic soft-in-plane hingeless blade, pretwisted, in air (the hover modal-convergence blade).
-beam::StructuralCase elastic_blade() {
-  beam::EngineeringProperties ep;
-  ep.mass = 10.0, ep.EA = 5e8, ep.GJ = 2.0e4, ep.EI_flap = 3.0e4, ep.EI_lag = 2.0e5, ep.k_m1 = 0.01, ep.k_m2 = 0.05;
-  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.25, 5.0, 8, 300);
-  c.blade.pretwist = {{0.25, 0.0}, {5.0, -8.0}};
-  c.aero.enabled = true;
-  c.aero.airfoil.semichord = 0.15;
-  c.aero.air_density = 1.225;
-  return c;
-}
 
 rotor::Controls forward_flight_controls() {
   rotor::Controls u;
@@ -106,8 +60,8 @@ Eigen::MatrixXd first_order(rotor::ModalBlade& b, const rotor::Controls& u, doub
 //  - the averaged system is A itself, and the labels are those of the dominant basis coordinate,
 //    each basis label once.
 TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
-  const beam::StructuralCase c = elastic_blade();
-  rotor::ModalBlade blade = modal_blade(c, 6);
+  const beam::StructuralCase c = test::elastic_blade();
+  rotor::ModalBlade blade = test::modes_only_blade(c, 6);
   rotor::Controls u;
   u.collective = 6.0 * kDeg, u.inflow = 0.04;
   rotor::FourierSeries y(6, 2);
@@ -158,8 +112,8 @@ TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
 // fastest mode (6.4 /rev), the others far less. Held to 3e-5 absolute (the mean trace is ~ -1.1
 // per rev, aerodynamic damping), and the defect must fall as h^5 (x 32 per halving; >= 16 asked).
 TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
-  const beam::StructuralCase c = elastic_blade();
-  rotor::ModalBlade blade = modal_blade(c, 5);
+  const beam::StructuralCase c = test::elastic_blade();
+  rotor::ModalBlade blade = test::modes_only_blade(c, 5);
   const rotor::Controls u = forward_flight_controls();
   const rotor::FourierSeries y(5, 0);
   const analysis::FloquetResult r = analysis::floquet_stability(blade, u, 0.3, y);
@@ -198,8 +152,8 @@ TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
 TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
   for (double nu : {1.0, 1.2})
     for (double gamma : {4.0, 8.0}) {
-      const beam::StructuralCase c = rigid_flapping_blade(nu, gamma);
-      rotor::ModalBlade blade = modal_blade(c, 1);
+      const beam::StructuralCase c = test::rigid_flapping_blade(nu, gamma, 0.05);
+      rotor::ModalBlade blade = test::modes_only_blade(c, 1);
       ASSERT_EQ(blade.basis().labels.front(), "1F");
       double hover_ratio = NAN;
       for (double mu : {0.0, 0.2, 0.4, 0.6}) {
@@ -238,8 +192,8 @@ TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
 // interpolated in between) against the direct reference at the same 1024 steps: spectral in S
 // but for the reverse-flow kink. Both tables are printed (and in the report).
 TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
-  const beam::StructuralCase c = elastic_blade();
-  rotor::ModalBlade blade = modal_blade(c, 5);
+  const beam::StructuralCase c = test::elastic_blade();
+  rotor::ModalBlade blade = test::modes_only_blade(c, 5);
   const rotor::Controls u = forward_flight_controls();
   rotor::FourierSeries y(5, 1);
   y.coefficients(0, 0) = 0.02, y.coefficients(0, 1) = 0.004, y.coefficients(1, 2) = -0.003;
@@ -280,7 +234,7 @@ TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
 
 // Non-finite input never returns exponents.
 TEST(FloquetErrors, NonFiniteResponseThrows) {
-  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 6.0), 1);
+  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 6.0, 0.05), 1);
   rotor::FourierSeries y(1, 0);
   y.coefficients(0, 0) = NAN;
   EXPECT_THROW(analysis::floquet_stability(blade, {}, 0.3, y), ConvergenceError);

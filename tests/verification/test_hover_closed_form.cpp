@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "../beam_support.hpp"
+#include "../rotor_support.hpp"
 #include "rota/analysis/hover_analysis.hpp"
 #include "rota/beam/blade_model.hpp"
 
@@ -15,25 +15,8 @@ using namespace rota;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kRadius = 5.0, kMass = 30.0;
+constexpr double kRadius = test::kRigidBladeRadius, kMass = test::kRigidBladeMass;
 
-// A stiff uniform untwisted blade from the rotor axis to R (6 elements), on a flap hinge at the
-// axis whose spring gives the rigid flap frequency nu (per rev), with air of the Lock number gamma.
-beam::StructuralCase rigid_flapping_blade(double nu, double gamma, bool apparent_mass = true, double cd0 = 0.01,
-                                         double semichord = 0.15) {
-  beam::EngineeringProperties ep;
-  ep.mass = kMass;
-  ep.EA = 1e11, ep.GJ = 1e9, ep.EI_flap = 1e10, ep.EI_lag = 1e10, ep.k_m1 = 0.02, ep.k_m2 = 0.02;
-  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.0, kRadius, 6, 300);
-  const double Om = c.rotor.omega(), Ib = kMass * std::pow(kRadius, 3) / 3.0;
-  c.blade.root.flap_hinge = beam::HingeInput{(nu * nu - 1.0) * Ib * Om * Om, 0.0};
-  c.aero.enabled = true;
-  c.aero.airfoil.semichord = semichord;
-  c.aero.airfoil.drag_coefficient = cd0;
-  c.aero.apparent_mass = apparent_mass;
-  c.aero.air_density = gamma * Ib / (c.aero.airfoil.lift_slope * 2.0 * semichord * std::pow(kRadius, 4));
-  return c;
-}
 
 analysis::HoverOptions at_collective(double deg) {
   analysis::HoverOptions o;
@@ -50,7 +33,7 @@ analysis::HoverOptions at_collective(double deg) {
 TEST(HoverClosedForm, RigidFlapEigenvalueOnASpringRestrainedHinge) {
   for (double nu : {1.0, 1.1, 1.2})
     for (double gamma : {4.0, 8.0}) {
-      const beam::StructuralCase c = rigid_flapping_blade(nu, gamma, true, 0.01, 0.05);
+      const beam::StructuralCase c = test::rigid_flapping_blade(nu, gamma, 0.05, true, 0.01);
       for (auto method : {analysis::StabilityMethod::full, analysis::StabilityMethod::modal}) {
         analysis::StabilityOptions so;
         so.method = method;
@@ -69,7 +52,7 @@ TEST(HoverClosedForm, RigidFlapEigenvalueOnASpringRestrainedHinge) {
 // exactly (circulatory lift, no drag; Gauss quadrature integrates the r^3 exactly): 1e-9.
 TEST(HoverClosedForm, FlapDampingOfTheRigidBladeIsGammaOverEight) {
   const double gamma = 6.0;
-  const beam::StructuralCase c = rigid_flapping_blade(1.1, gamma, false, 0.0);
+  const beam::StructuralCase c = test::rigid_flapping_blade(1.1, gamma, 0.15, false, 0.0);
   beam::BladeModel m(c);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(m.dofs());
   const beam::Tangents t = m.tangents(q), ts = m.tangents(q, false);
@@ -102,7 +85,7 @@ TEST(HoverClosedForm, FlapDampingOfTheRigidBladeIsGammaOverEight) {
 // (the issue's): the model's thrust includes the profile drag's vertical share (C_d0 lambda terms,
 // ~0.2 %) and the elastic twist and coning of the blade.
 TEST(HoverClosedForm, ThrustOfAStiffUntwistedBladeWithMomentumInflow) {
-  beam::StructuralCase c = rigid_flapping_blade(1.1, 6.0);
+  beam::StructuralCase c = test::rigid_flapping_blade(1.1, 6.0);
   c.blade.root = {};  // hingeless
   for (double deg : {3.0, 6.0, 10.0}) {
     const analysis::HoverResult h = analysis::solve_hover(c, at_collective(deg));
@@ -116,7 +99,7 @@ TEST(HoverClosedForm, ThrustOfAStiffUntwistedBladeWithMomentumInflow) {
 // Trim to a thrust: the target is met to the solver tolerance, and the collective is the one the
 // closed form gives for that thrust (1 %, as above).
 TEST(HoverClosedForm, CollectiveTrimmedToAThrustCoefficient) {
-  beam::StructuralCase c = rigid_flapping_blade(1.1, 6.0);
+  beam::StructuralCase c = test::rigid_flapping_blade(1.1, 6.0);
   c.blade.root = {};
   analysis::HoverOptions o;
   o.ct_over_sigma = 0.08;
@@ -181,7 +164,7 @@ TEST(HoverClosedForm, ModalEigenvaluesConvergeToTheFullSystem) {
 // (-2 x the aerodynamic damping gamma/8 I_b Omega) turns the flap real part to +gamma/16.
 TEST(HoverClosedForm, NegativelyDampedModeIsReportedUnstable) {
   const double gamma = 6.0;
-  beam::StructuralCase c = rigid_flapping_blade(1.1, gamma, false, 0.0);
+  beam::StructuralCase c = test::rigid_flapping_blade(1.1, gamma, 0.15, false, 0.0);
   const double Ib = kMass * std::pow(kRadius, 3) / 3.0, Om = c.rotor.omega();
   c.blade.root.flap_hinge->damper = -2.0 * gamma / 8.0 * Ib * Om;
   const analysis::HoverAnalysis h = analysis::hover_analysis(c, at_collective(0.0), {});

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../beam_support.hpp"
+#include "../rotor_support.hpp"
 #include "rota/analysis/floquet.hpp"
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/analysis/time_marching.hpp"
@@ -19,49 +19,6 @@ using namespace rota;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-rotor::ModalBlade modal_blade(const beam::StructuralCase& c, int modes, double damping) {
-  beam::StructuralCase vacuum = c;
-  vacuum.aero.enabled = false;
-  const Eigen::VectorXd q_ref = analysis::solve_static(beam::BladeModel(vacuum)).q;
-  beam::BladeModel model(c);
-  rotor::ModalBasisOptions o;
-  o.modes = modes;
-  o.structural_damping = damping;
-  // the modes alone: the axial dofs as coordinates (the default) are stiff, 100s per rev (their
-  // frequencies set the explicit RK4 step), and linearization about these small responses does
-  // not need them
-  o.axial_dofs = false;
-  return rotor::ModalBlade(model, rotor::build_modal_basis(model, q_ref, o));
-}
-
-// The soft-in-plane elastic hingeless blade of the Floquet tests, 4 blades.
-beam::StructuralCase elastic_blade() {
-  beam::EngineeringProperties ep;
-  ep.mass = 10.0, ep.EA = 5e8, ep.GJ = 2.0e4, ep.EI_flap = 3.0e4, ep.EI_lag = 2.0e5, ep.k_m1 = 0.01, ep.k_m2 = 0.05;
-  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.25, 5.0, 8, 300);
-  c.rotor.blades = 4;
-  c.blade.pretwist = {{0.25, 0.0}, {5.0, -8.0}};
-  c.aero.enabled = true;
-  c.aero.airfoil.semichord = 0.15;
-  c.aero.air_density = 1.225;
-  return c;
-}
-
-// The rigid blade on a flap hinge at the axis (test_hover_closed_form.cpp), flap frequency nu.
-beam::StructuralCase rigid_flapping_blade(double nu, double gamma) {
-  const double R = 5.0, mass = 30.0;
-  beam::EngineeringProperties ep;
-  ep.mass = mass;
-  ep.EA = 1e11, ep.GJ = 1e9, ep.EI_flap = 1e10, ep.EI_lag = 1e10, ep.k_m1 = 0.02, ep.k_m2 = 0.02;
-  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.0, R, 6, 300);
-  const double Om = c.rotor.omega(), Ib = mass * R * R * R / 3.0;
-  c.blade.root.flap_hinge = beam::HingeInput{(nu * nu - 1.0) * Ib * Om * Om, 0.0};
-  c.aero.enabled = true;
-  c.aero.airfoil.semichord = 0.05;
-  c.aero.air_density = gamma * Ib / (c.aero.airfoil.lift_slope * 2.0 * 0.05 * std::pow(R, 4));
-  return c;
-}
 
 double inf_norm(const Eigen::VectorXd& x) { return x.cwiseAbs().maxCoeff(); }
 
@@ -74,7 +31,7 @@ double inf_norm(const Eigen::VectorXd& x) { return x.cwiseAbs().maxCoeff(); }
 // amplification of a lightly damped transient between x and f), the harmonics vanish (1e-7 of
 // the mean), and the mean is the modal equilibrium found by Newton on f(y, 0, 0) = 0 (1e-7).
 TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
-  rotor::ModalBlade blade = modal_blade(elastic_blade(), 4, 0.05);
+  rotor::ModalBlade blade = test::modes_only_blade(test::elastic_blade(), 4, 0.05);
   rotor::Controls u;
   u.collective = 8.0 * kDeg, u.inflow = 0.05;
   analysis::TimeMarchingOptions o;
@@ -115,8 +72,8 @@ TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
 //  - the hub loads of the 4 blades hold only the 4/rev, 8/rev harmonics: the others cancel to
 //    round-off (1e-10 of the mean thrust), while the 4/rev is well above it.
 TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
-  const beam::StructuralCase c = elastic_blade();
-  rotor::ModalBlade blade = modal_blade(c, 5, 0.05);
+  const beam::StructuralCase c = test::elastic_blade();
+  rotor::ModalBlade blade = test::modes_only_blade(c, 5, 0.05);
   rotor::Controls u;
   u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
   u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
@@ -177,7 +134,7 @@ TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
 // tension: the linearized flap frequency about this response is 4.07 /rev, not ~1.07. Both
 // modules see the same equations, so the check stands; the physics wants the axial dofs.
 TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
-  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 4.0), 1, 0.0);
+  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
   rotor::Controls u;
   u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
   analysis::TimeMarchingOptions o;
@@ -205,7 +162,7 @@ TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
 
 // Not periodic within the revolutions allowed: an error with the history, never a result.
 TEST(TimeMarching, NotConvergedThrowsWithTheHistory) {
-  rotor::ModalBlade blade = modal_blade(rigid_flapping_blade(1.1, 4.0), 1, 0.0);
+  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
   rotor::Controls u;
   u.collective = 6.0 * kDeg;
   analysis::TimeMarchingOptions o;

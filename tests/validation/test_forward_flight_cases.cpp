@@ -149,3 +149,26 @@ TEST(ForwardFlightCases, CompositeTwoCellSweepAndPlyAngleChangeHubLoadsAndStabil
   EXPECT_LT(vm15.least_damped({"1L"}), base.least_damped({"1L"}));
   EXPECT_LT(swept_hm40.least_damped({"2F", "1T"}), -0.05);
 }
+
+// With 20 deg of tip sweep and a horizontal-wall ply angle of +15 deg the trimmed blade diverges
+// statically (a real exponent of about +9.9 per rev, examples/forward_flight/README.md). The
+// monodromy matrix then resolves nothing else: the other multipliers, below 1e-13 of the
+// largest, are reported at that floor as bounds (resolved = false), and the blade is unstable;
+// the analysis does not abort.
+TEST(ForwardFlightCases, CompositeStaticDivergenceIsReportedWithUnresolvedBounds) {
+  const CompositePoint p = composite_point({{"blade.tip.sweep_deg", 20}, {kLambdaH, 15}});
+  const auto& e = p.floquet.exponents;
+  ASSERT_FALSE(e.empty());
+  EXPECT_TRUE(e.front().resolved);
+  EXPECT_GT(e.front().s.real(), 5.0);            // the divergence, least damped first
+  EXPECT_NEAR(e.front().s.imag(), 0.0, 1e-12);  // a real exponent
+  const double bound = e.front().s.real() + std::log(1e-13) / (2.0 * M_PI);
+  int unresolved = 0;
+  for (const auto& x : e) {
+    if (x.resolved) continue;
+    ++unresolved;
+    EXPECT_NEAR(x.s.real(), bound, 1e-9);
+  }
+  EXPECT_GT(unresolved, 0);
+  EXPECT_FALSE(p.floquet.stable());
+}

@@ -23,7 +23,7 @@ find_package(spdlog REQUIRED)
 # CHOLMOD (SuiteSparse) factors the section solver's warping stiffness.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_package(LAPACK REQUIRED)  # dgeev for the stability eigenproblems (OpenBLAS via Debian's alternatives)
+find_package(LAPACK REQUIRED)  # dgeev for the stability eigenproblems (threaded OpenBLAS via Debian's alternatives, one thread per call: core/blas_threads.hpp)
 
 configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/core/version.hpp @ONLY)
 
@@ -33,7 +33,7 @@ add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
 target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(rota_lib PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
-                      ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES})
+                      ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(rota_lib PUBLIC ROTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(GLOB ROTA_APP_SOURCES CONFIGURE_DEPENDS apps/rota/*.cpp)

@@ -8,6 +8,7 @@
 #include <complex>
 #include <stdexcept>
 
+#include "rota/analysis/continuation_schedule.hpp"
 #include "rota/analysis/mode_tracking.hpp"
 #include "rota/analysis/sweep.hpp"
 #include "rota/beam/blade_model.hpp"
@@ -298,8 +299,39 @@ TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
   EXPECT_DOUBLE_EQ(by_shape[1].imag_per_rev[1], 0.6);
 }
 
-// Continuation: each thread's run of values in order, each point handed its predecessor's state;
-// a failed point hands on nothing; the runs split the values into contiguous blocks.
+// The continuation schedule: every point once; each worker's points a chain of neighbours (from
+// its segment's low end upwards, or its high end downwards); two workers share a segment.
+TEST(SweepContinuation, ScheduleGivesEachWorkerAChainOfNeighbours) {
+  for (int workers : {1, 2, 3, 4}) {
+    analysis::ContinuationSchedule schedule(11, workers);
+    std::vector<int> count(11, 0);
+    std::vector<std::vector<int>> chain(static_cast<std::size_t>(workers));
+    for (bool any = true; any;) {  // the workers in turn, as threads might interleave
+      any = false;
+      for (int w = 0; w < workers; ++w) {
+        const int k = schedule.next(w);
+        if (k < 0) continue;
+        any = true;
+        ++count[std::size_t(k)];
+        chain[std::size_t(w)].push_back(k);
+      }
+    }
+    for (int k = 0; k < 11; ++k) EXPECT_EQ(count[std::size_t(k)], 1) << workers << " workers, point " << k;
+    for (int w = 0; w < workers; ++w) {
+      const auto& c = chain[std::size_t(w)];
+      ASSERT_FALSE(c.empty()) << workers << " workers, worker " << w;
+      for (std::size_t i = 1; i < c.size(); ++i) EXPECT_EQ(c[i] - c[i - 1], w % 2 ? -1 : 1) << workers << " workers";
+    }
+    if (workers == 2) {  // one segment from both ends: 0, 1, ... and 10, 9, ...
+      EXPECT_EQ(chain[0].front(), 0);
+      EXPECT_EQ(chain[1].front(), 10);
+      EXPECT_EQ(chain[0].size(), 6u);
+    }
+  }
+}
+
+// Continuation: each point handed its predecessor's state, the neighbour solved before it on the
+// same thread (one thread: the value below); a failed point hands on nothing.
 TEST(SweepContinuation, PointsReceiveTheirPredecessorsStateWithinEachRun) {
   std::vector<double> values;
   for (int k = 0; k < 10; ++k) values.push_back(k);
@@ -316,18 +348,24 @@ TEST(SweepContinuation, PointsReceiveTheirPredecessorsStateWithinEachRun) {
         },
         threads);
     ASSERT_EQ(points.size(), values.size());
+    EXPECT_FALSE(points[6].ok);
+    int fresh = 0;
     for (int k = 0; k < 10; ++k) {
-      const int start = int(10 * [&] {  // the first value of k's run
-        for (int w = threads - 1; w >= 0; --w)
-          if (k >= 10 * w / threads) return double(w) / threads;
-        return 0.0;
-      }());
-      if (k == 6) {
-        EXPECT_FALSE(points[6].ok);
-        continue;
+      if (k == 6) continue;
+      const double previous = analysis::scalar(points[std::size_t(k)], "previous");
+      if (threads == 1) {
+        EXPECT_EQ(previous, k == 0 || k == 7 ? -1.0 : k - 1.0) << "point " << k;  // 7 follows the failure
+      } else if (previous < 0) {
+        ++fresh;
+      } else {
+        EXPECT_EQ(std::abs(previous - k), 1.0) << threads << " threads, point " << k;
+        EXPECT_NE(previous, 6.0) << "the failed point handed on a state";
       }
-      const double expected = (k == start || k == 7) ? -1.0 : k - 1.0;  // 7 follows the failure
-      EXPECT_EQ(analysis::scalar(points[std::size_t(k)], "previous"), expected) << threads << " threads, point " << k;
+    }
+    // a chain starts at each worker's first point, and after the failure (unless it came last)
+    if (threads > 1) {
+      EXPECT_GE(fresh, threads - 1) << threads << " threads";
+      EXPECT_LE(fresh, threads + 1) << threads << " threads";
     }
   }
 }

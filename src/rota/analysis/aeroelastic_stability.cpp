@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rota/analysis/mode_labels.hpp"
+#include "rota/core/blas_threads.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
@@ -210,6 +211,7 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
     std::vector<int> pivots(nb);
     const int nrhs = 2 * nb;
     int info = 0;
+    single_threaded_blas();
     dgesv_(&nb, &nrhs, lu.data(), &nb, pivots.data(), KC.data(), &nb, &info);
     if (info != 0) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
   }

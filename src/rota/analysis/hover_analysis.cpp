@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "rota/analysis/continuation_schedule.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -17,11 +18,12 @@ HoverAnalysis hover_analysis(const beam::StructuralCase& c, const HoverOptions& 
 
 std::vector<HoverSweepPoint> hover_continuation(const beam::StructuralCase& c, const std::vector<HoverOptions>& points,
                                                 const StabilityOptions& stability, int threads) {
-  const int n = int(points.size()), runs = std::clamp(threads, 1, std::max(1, n));
+  const int n = int(points.size()), workers = std::clamp(threads, 1, std::max(1, n));
   std::vector<HoverSweepPoint> out(points.size());
-  auto run = [&](int first, int last) {
+  ContinuationSchedule schedule(n, workers);  // each worker a chain of neighbours
+  auto run = [&](int w) {
     std::optional<HoverStart> start;
-    for (int k = first; k < last; ++k) {
+    for (int k; (k = schedule.next(w)) >= 0;) {
       HoverOptions o = points[std::size_t(k)];
       o.start = start;
       HoverSweepPoint& p = out[std::size_t(k)];
@@ -37,8 +39,8 @@ std::vector<HoverSweepPoint> hover_continuation(const beam::StructuralCase& c, c
     }
   };
   std::vector<std::thread> pool;
-  for (int r = 1; r < runs; ++r) pool.emplace_back(run, n * r / runs, n * (r + 1) / runs);
-  run(0, n / runs);
+  for (int w = 1; w < workers; ++w) pool.emplace_back(run, w);
+  run(0);
   for (std::thread& t : pool) t.join();
   return out;
 }

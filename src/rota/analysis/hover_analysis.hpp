@@ -26,9 +26,9 @@ struct HoverSweepPoint {
 
 // A sweep of one blade in hover (a collective or thrust sweep: points[k] the options of point k)
 // by continuation: each equilibrium starts from the converged one before it (HoverStart; from
-// the undeformed blade when that fails or at a run's first point). On `threads` threads the
-// points are cut into as many contiguous runs, each continued on its own, so the results depend
-// on the thread count only to the equilibrium's tolerance. A point that does not converge is
+// the undeformed blade when that fails or at a run's first point). On `threads` threads each
+// thread continues along its own chain of neighbouring points (continuation_schedule.hpp), so
+// the results depend on the thread count only to the equilibrium's tolerance. A point that does not converge is
 // recorded and the next starts afresh.
 std::vector<HoverSweepPoint> hover_continuation(const beam::StructuralCase& c, const std::vector<HoverOptions>& points,
                                                 const StabilityOptions& stability, int threads = 1);

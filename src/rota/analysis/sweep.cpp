@@ -10,6 +10,7 @@
 #include <set>
 #include <thread>
 
+#include "rota/analysis/continuation_schedule.hpp"
 #include "rota/analysis/mode_tracking.hpp"
 #include "rota/core/error.hpp"
 
@@ -98,14 +99,11 @@ std::vector<SweepPoint> run_sweep_continued(const std::vector<double>& values, c
                                             int threads, const std::function<void(int, int)>& progress) {
   const int n = int(values.size()), workers = worker_count(threads, n);
   std::vector<SweepPoint> out(values.size());
-  // worker w: the run [n w / W, n (w + 1) / W), in order, each point handed its predecessor's state
-  std::vector<int> cursor(std::size_t(workers), 0);
+  // each worker's points a chain of neighbours (continuation_schedule.hpp), each handed its
+  // predecessor's state
+  ContinuationSchedule schedule(n, workers);
   std::vector<SweepState> state(std::size_t(workers), SweepState{});
-  for (int w = 0; w < workers; ++w) cursor[std::size_t(w)] = int(std::int64_t(n) * w / workers);
-  auto next = [&](int w) {
-    const int k = cursor[std::size_t(w)]++;
-    return k < int(std::int64_t(n) * (w + 1) / workers) ? k : -1;
-  };
+  auto next = [&](int w) { return schedule.next(w); };
   auto solve = [&](int k, int w) {
     SweepState& s = state[std::size_t(w)];
     out[std::size_t(k)] = solve_point([&](double v) { return point(v, s); }, values[std::size_t(k)]);

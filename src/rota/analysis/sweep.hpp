@@ -53,8 +53,9 @@ std::vector<SweepPoint> run_sweep(const std::vector<double>& values, const std::
 using SweepState = std::any;
 using ContinuedPoint = std::function<SweepPoint(double value, SweepState& state)>;
 
-// run_sweep by continuation: the values cut into one contiguous run per thread, each solved in
-// order, point(value, state) reading its predecessor's state and leaving its own. Failures and
+// run_sweep by continuation: each thread solves a chain of neighbouring values (segments worked
+// from both ends, continuation_schedule.hpp), point(value, state) reading its predecessor's
+// state and leaving its own. Failures and
 // exceptions as run_sweep. The results depend on the thread count only as far as the point's
 // solution depends on its start (to its solver's tolerance).
 std::vector<SweepPoint> run_sweep_continued(const std::vector<double>& values, const ContinuedPoint& point,

@@ -4,10 +4,11 @@
 // running concurrently gave "not positive definite" failures and, worse, silently wrong
 // stiffnesses (tests/unit/test_section_threads.cpp). CHOLMOD's factorizations and solves take it;
 // everything else stays parallel.
-// The nonsymmetric eigensolver (core/dense_eigen.hpp, LAPACK dgeev) takes it too: without it,
-// concurrent calls matched the serial results on one machine but not on a fresh Debian 12
-// install (tests/unit/test_dense_eigen_threads.cpp), whatever OpenBLAS variant apt chose there.
-// It costs the 2-thread speed-up of full-system hover sweeps (about 1.65 instead of 1.9).
+// The dense LAPACK calls (dgeev, dgesv) no longer take it: the project now installs the
+// threaded OpenBLAS, which is safe from several threads (core/blas_threads.hpp). With the serial
+// build, lock-free dgeev calls gave wrong results on a fresh Debian 12 machine
+// (tests/unit/test_dense_eigen_threads.cpp), and the lock cost the 2-thread speed-up of
+// full-system hover sweeps (1.3 to 1.6 instead of 1.9). CHOLMOD keeps it: it runs once a section.
 #include <mutex>
 
 namespace rota {

@@ -1,8 +1,6 @@
 #include "rota/core/dense_eigen.hpp"
 
-#include <mutex>
-
-#include "rota/core/blas_lock.hpp"
+#include "rota/core/blas_threads.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -29,9 +27,10 @@ NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors, int
   const int ldvr = vectors ? n : 1, one = 1;
   int info = 0, lwork = -1;
   double query = 0;
-  // under the process-wide BLAS lock (blas_lock.hpp): lock-free concurrent calls gave results
-  // that differ from the serial ones on a fresh Debian 12 machine
-  const std::lock_guard<std::mutex> guard(blas_lock());
+  // no lock: the threaded OpenBLAS is safe from several threads (blas_threads.hpp); the serial
+  // build was not, and gave results that differ from the serial ones on a fresh Debian 12 machine
+  // (tests/unit/test_dense_eigen_threads.cpp)
+  single_threaded_blas();
   dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info);
   lwork = std::max(1, int(query));
   if (work.size() < std::size_t(lwork)) work.resize(lwork);

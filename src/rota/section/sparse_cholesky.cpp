@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rota/core/blas_lock.hpp"
+#include "rota/core/blas_threads.hpp"
 
 namespace rota::section {
 
@@ -74,6 +75,7 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
   factor_ = cholmod_analyze_p(&a, order.empty() ? nullptr : const_cast<int*>(order.data()), nullptr, 0, &common_);
   if (!factor_) return;
   {
+    single_threaded_blas();
     const std::lock_guard<std::mutex> lock(blas_lock());
     const SerialOpenMP serial;
     cholmod_factorize(&a, factor_, &common_);

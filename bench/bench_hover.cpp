@@ -1,15 +1,17 @@
 // Timing of one hover point and of a collective sweep (issue 4): the shipped single-cell composite
 // blade (examples/composite_blade_single_cell.yaml, a graphite/epoxy box spar whose section is
 // analysed once) cut to 10 straight elements + 1 swept-tip element (20 deg sweep), with a
-// BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective:
-//  - hover_point_full: coupled equilibrium (momentum inflow) + every eigenvalue of the full system;
-//  - hover_point_modal: the same with a 6-mode + 1 axial-mode basis;
-//  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg, full (modal:0) or 6 + 1 mode
-//    (modal:1) stability, on 1 and 2 threads, each point from the undeformed blade;
+// BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective. The argument `modal`
+// picks the stability: 0 every eigenvalue of the full system (156 dofs), 1 on 6 rotating modes
+// (the default modal basis), 2 on 6 modes + the first axial mode.
+//  - hover_point/modal: coupled equilibrium (momentum inflow) + stability, from the undeformed blade;
+//  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg on 1 and 2 threads, each point
+//    from the undeformed blade;
 //  - collective_sweep_40_continuation/threads/modal: the same sweep by continuation
-//    (analysis::hover_continuation: each equilibrium started from the previous one);
-//  - hover_equilibrium / stability_full / stability_modal: the two steps of a point apart (the
-//    stability at the 8 deg equilibrium);
+//    (analysis::hover_continuation: each equilibrium started from its neighbour's; on 2 threads
+//    the sweep is worked from both ends);
+//  - hover_equilibrium / stability/modal: the two steps of a point apart (the stability at the
+//    8 deg equilibrium);
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
 //    central differences of the residual (counter max_rel_diff: their largest difference
 //    relative to the largest entry).
@@ -47,35 +49,30 @@ analysis::HoverOptions collective(double deg) {
   return o;
 }
 
-void BM_hover_point_full(benchmark::State& state) {
-  for (auto _ : state) {
-    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), {});
-    benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
-    state.counters["dofs"] = h.stability.basis;
-  }
-}
-
-void BM_hover_point_modal(benchmark::State& state) {
+// The stability of a point: full (argument 0), on 6 rotating modes (1, the default modal basis),
+// or on 6 modes + the first axial mode (2, the report's "axial mode used"; finding that mode
+// takes every structural mode, a dense solve: it is the 42nd mode of this blade).
+analysis::StabilityOptions stability(int variant) {
   analysis::StabilityOptions so;
-  so.method = analysis::StabilityMethod::modal;
-  so.modes = 6;
-  so.axial_modes = 1;
-  for (auto _ : state) {
-    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), so);
-    benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
-  }
-}
-
-// The sweeps' stability: full (second argument 0) or 6 + 1 modes (1).
-analysis::StabilityOptions sweep_stability(const benchmark::State& state) {
-  analysis::StabilityOptions so;
-  if (state.range(1) == 1) {
+  if (variant >= 1) {
     so.method = analysis::StabilityMethod::modal;
     so.modes = 6;
-    so.axial_modes = 1;
+    so.axial_modes = variant == 2 ? 1 : 0;
   }
   return so;
 }
+
+void BM_hover_point(benchmark::State& state) {
+  const analysis::StabilityOptions so = stability(int(state.range(0)));
+  for (auto _ : state) {
+    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), so);
+    benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
+    state.counters["basis"] = h.stability.basis;
+  }
+}
+
+// The sweeps' stability: second argument as stability()'s.
+analysis::StabilityOptions sweep_stability(const benchmark::State& state) { return stability(int(state.range(1))); }
 
 void BM_collective_sweep_40(benchmark::State& state) {
   std::vector<double> values;
@@ -123,17 +120,9 @@ void BM_hover_equilibrium(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analysis::solve_hover(composite_case(), collective(8.0)).inflow);
 }
 
-void BM_stability_full(benchmark::State& state) {
+void BM_stability(benchmark::State& state) {
   const Equilibrium& e = equilibrium();
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::aeroelastic_stability(*e.model, e.q, {}).basis);
-}
-
-void BM_stability_modal(benchmark::State& state) {
-  const Equilibrium& e = equilibrium();
-  analysis::StabilityOptions so;
-  so.method = analysis::StabilityMethod::modal;
-  so.modes = 6;
-  so.axial_modes = 1;
+  const analysis::StabilityOptions so = stability(int(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(analysis::aeroelastic_stability(*e.model, e.q, so).basis);
 }
 
@@ -173,21 +162,19 @@ void BM_tangents_fd(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_hover_point_full)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_hover_point_modal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_hover_point)->DenseRange(0, 2)->ArgName("modal")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_collective_sweep_40)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_collective_sweep_40_continuation)
-    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_hover_equilibrium)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_stability_full)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_stability_modal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_stability)->DenseRange(0, 2)->ArgName("modal")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_ad)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_fd)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 
 #include "cmd_common.hpp"
 #include "sweep_analyses.hpp"
+#include "rota/core/blas_threads.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/version.hpp"
 #include "rota/io/blade_case.hpp"
@@ -185,6 +186,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // Logs go to stderr so that stdout carries only results (tables or the JSON document).
+  rota::single_threaded_blas();  // ROTA parallelizes over points itself (core/blas_threads.hpp)
   auto logger = spdlog::stderr_logger_mt("rota");
   logger->set_pattern("%l: %v");
   spdlog::set_default_logger(logger);

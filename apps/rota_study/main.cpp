@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "rota/core/blas_threads.hpp"
 #include "rota/analysis/composite_study.hpp"
 #include "rota/core/error.hpp"
 #include "rota/io/blade_case.hpp"
@@ -205,6 +206,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rota::single_threaded_blas();  // ROTA parallelizes over points itself (core/blas_threads.hpp)
   auto logger = spdlog::stderr_logger_mt("rota_study");
   logger->set_pattern("%l: %v");
   spdlog::set_default_logger(logger);

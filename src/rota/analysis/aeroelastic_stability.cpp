@@ -1,5 +1,7 @@
 #include "rota/analysis/aeroelastic_stability.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -67,8 +69,11 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
   std::vector<Mode> modes;
   if (c.identity() || o.axial_modes > 0) {
     ModesOptions mo;
-    mo.count = std::min<int>(int(ts.K.rows()), o.axial_modes > 0 ? o.modes + 4 * o.axial_modes + 20 : o.modes);
     mo.gyroscopic = false;
+    // with axial modes asked, every structural mode (the dense solve): the first axial mode of a
+    // blade can lie far above its bending and torsion modes (the 42nd mode of the composite
+    // blade of bench/bench_hover.cpp); a search among the lowest 30 used to miss it
+    mo.count = o.axial_modes > 0 ? int(ts.K.rows()) : o.modes;
     modes = modes_from_tangents(model, ts, mo);
   }
   if (c.identity()) {
@@ -104,6 +109,9 @@ Basis modal_basis(const beam::BladeModel& model, const beam::Tangents& ts, const
       b.omega(b.omega.size() - 1) = 2.0 * M_PI * m.frequency_hz;
       ++added;
     }
+    if (added < o.axial_modes)
+      throw InputError({}, fmt::format("stability: {} axial mode(s) asked for the modal basis, but the blade has {}",
+                                   o.axial_modes, added));
     b.left = Phi.transpose();  // a dynamic axial mode: the full equations, projected
     b.right = Phi;
     return b;

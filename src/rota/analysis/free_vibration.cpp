@@ -13,6 +13,7 @@
 
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/analysis/mode_labels.hpp"
+#include "rota/core/blas_threads.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
 
@@ -48,6 +49,7 @@ int generalized_eigenpairs(const Eigen::MatrixXd& Ms, const Eigen::MatrixXd& Ks,
   values.resize(n);
   int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
   double work_query = 0.0;
+  single_threaded_blas();  // before the first BLAS call: results must not depend on the thread
   dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), &work_query, &lwork, &iwork_query,
           &liwork, &info);
   if (info != 0) return info;

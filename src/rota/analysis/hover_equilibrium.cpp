@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "rota/aero/inflow.hpp"
 #include "rota/analysis/banded_solver.hpp"
@@ -38,32 +39,73 @@ struct Unknowns {
 };
 
 struct Equations {
-  Eigen::VectorXd R;      // structure + airloads
-  double ct = 0.0;        // thrust coefficient
-  Eigen::RowVectorXd dct;  // d C_T / d q
+  Eigen::VectorXd R;  // structure + airloads
+  double ct = 0.0;    // thrust coefficient
 };
 
-Equations evaluate(const beam::BladeModel& m, const Eigen::VectorXd& q, bool gradient) {
-  const double k = thrust_coefficient_per_force(m);
-  Equations e;
-  e.R = m.static_residual(q);
-  if (gradient) {
-    const beam::AirloadResultant a = m.airload_resultant(q, true);
-    e.ct = k * a.force.z();
-    e.dct = k * a.force_gradient.row(2);
-  } else {
-    e.ct = k * m.airload_force(q).z();  // the thrust alone, without the gradient's arithmetic
-  }
-  return e;
+Equations evaluate(const beam::BladeModel& m, const Eigen::VectorXd& q) {
+  // the thrust alone, without the gradient's arithmetic
+  return {m.static_residual(q), thrust_coefficient_per_force(m) * m.airload_force(q).z()};
 }
 
-// Solves [K B; G D] x = rhs (K: n x n, the blade's banded tangent; B, G, D: the m extra unknowns'
-// columns and equations) by the banded LU of K and the m x m Schur complement D - G K^-1 B; the
-// dense LU of the whole when K is singular (the whole may not be) or the result is not finite.
-Eigen::VectorXd bordered_solve(BandedLU& lu, const Eigen::MatrixXd& K, const Eigen::MatrixXd& B,
+// The Jacobian [K B; G D] of the coupled equations (blade residual; then 2 lambda |lambda| - C_T
+// = 0 when the inflow is unknown, C_T / sigma - target = 0 when the collective is): K and dC_T/dq
+// (in G) exact (automatic differentiation); the inflow and collective columns (B, D) by central
+// differences (each a residual pair; the collective moves the frames).
+struct Jacobian {
+  Eigen::MatrixXd K, B, G, D;
+  bool factored = false;  // K's banded LU succeeded
+};
+
+Jacobian jacobian(const beam::StructuralCase& c, beam::BladeModel& model, const Eigen::VectorXd& q, double lam,
+                  double theta, const Unknowns& u, double sigma) {
+  const int n = model.dofs(), m = u.extra();
+  Jacobian J;
+  J.K = model.stiffness(q);
+  J.B.resize(n, m), J.G.resize(m, n), J.D.resize(m, m);
+  const double h_lam = 1e-6, h_theta = 1e-4;  // finite-difference steps of the two scalar unknowns
+  Eigen::VectorXd dR_lam, dR_th;
+  double dct_lam = 0.0, dct_th = 0.0;
+  if (u.inflow) {  // the inflow is a setting of the model: no rebuild
+    const Equations p = evaluate(with_inflow(model, lam + h_lam), q);
+    const Equations mm = evaluate(with_inflow(model, lam - h_lam), q);
+    with_inflow(model, lam);
+    dR_lam = (p.R - mm.R) / (2 * h_lam);
+    dct_lam = (p.ct - mm.ct) / (2 * h_lam);
+  }
+  if (u.collective) {
+    const Equations p = evaluate(model_at(c, theta + h_theta, lam), q);
+    const Equations mm = evaluate(model_at(c, theta - h_theta, lam), q);
+    dR_th = (p.R - mm.R) / (2 * h_theta);
+    dct_th = (p.ct - mm.ct) / (2 * h_theta);
+  }
+  const Eigen::RowVectorXd dct = thrust_coefficient_per_force(model) * model.airload_resultant(q, true).force_gradient.row(2);
+  int col = 0, row = 0;
+  if (u.inflow) J.B.col(col++) = dR_lam;
+  if (u.collective) J.B.col(col++) = dR_th;
+  if (u.inflow) {
+    J.G.row(row) = -dct;
+    col = 0;
+    J.D(row, col++) = 4.0 * std::abs(lam) - dct_lam;
+    if (u.collective) J.D(row, col) = -dct_th;
+    ++row;
+  }
+  if (u.collective) {
+    J.G.row(row) = dct / sigma;
+    col = 0;
+    if (u.inflow) J.D(row, col++) = dct_lam / sigma;
+    J.D(row, col) = dct_th / sigma;
+  }
+  return J;
+}
+
+// Solves [K B; G D] x = rhs (K: n x n, the blade's banded tangent, factored in `lu`; B, G, D: the
+// m extra unknowns' columns and equations) by the m x m Schur complement D - G K^-1 B; the dense
+// LU of the whole when K was singular (the whole may not be) or the result is not finite.
+Eigen::VectorXd bordered_solve(const BandedLU& lu, bool factored, const Eigen::MatrixXd& K, const Eigen::MatrixXd& B,
                                const Eigen::MatrixXd& G, const Eigen::MatrixXd& D, const Eigen::VectorXd& rhs) {
   const int n = int(K.rows()), m = int(D.rows());
-  if (lu.compute(K)) {
+  if (factored) {
     const Eigen::VectorXd z = lu.solve(rhs.head(n));
     Eigen::VectorXd x(n + m);
     if (m == 0) {
@@ -139,14 +181,25 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   Eigen::VectorXd q = first.q;
   const int n = model.dofs(), m = u.extra();
   const double force_scale = std::max(model.static_residual(Eigen::VectorXd::Zero(n)).norm(), 1e-300);
-  const double h_lam = 1e-6, h_theta = 1e-4;  // finite-difference steps of the two scalar unknowns
-
   std::vector<double> history = first.residual_history;
   BandedLU lu(element_band_ordering(model));
+  // A chord (modified) Newton iteration: the Jacobian, whose blade tangent alone costs as much as
+  // ten residuals, is kept while each step still cuts the merit a hundred-fold (|R| ten-fold),
+  // and rebuilt at the current state otherwise, or when its step gives no descent. The residual,
+  // thrust and momentum equations are exact at every step, so the iteration converges to the
+  // same equilibrium; a step then costs one residual instead of a tangent and five residuals.
+  Jacobian J;
+  bool have_jacobian = false, fresh = false;  // fresh: J is the Jacobian at the current state
+  double merit_before = std::numeric_limits<double>::infinity();
+  // backtracking on a merit that weighs the residual by the load scale and C_T by 1e-3
+  auto merit = [&](double r, double gl, double gt) {
+    return std::pow(r / force_scale, 2) + std::pow(gl / 1e-3, 2) + std::pow(gt / 1e-2, 2);
+  };
+  auto g_inflow = [&](double l, double ct) { return u.inflow ? 2.0 * l * std::abs(l) - ct : 0.0; };
+  auto g_thrust = [&](double ct) { return u.collective ? ct / sigma - *o.ct_over_sigma : 0.0; };
+  Equations e = evaluate(model, q);
   for (int it = 0;; ++it) {
-    const Equations e = evaluate(model, q, true);
-    const double g_lam = u.inflow ? 2.0 * lam * std::abs(lam) - e.ct : 0.0;
-    const double g_th = u.collective ? e.ct / sigma - *o.ct_over_sigma : 0.0;
+    const double g_lam = g_inflow(lam, e.ct), g_th = g_thrust(e.ct);
     const double rnorm = e.R.norm();
     history.push_back(rnorm);
     if (rnorm <= o.tolerance * force_scale && std::abs(g_lam) <= 1e-12 && std::abs(g_th) <= 1e-11) {
@@ -159,53 +212,19 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
           "hover: no aeroelastic equilibrium after {} coupled Newton iterations (|R| = {:.3e} of {:.3e}, "
           "momentum-inflow error {:.3e}, thrust error {:.3e}); try a smaller collective or thrust",
           it, rnorm, force_scale, g_lam, g_th));
-
-    // Jacobian [K B; G D]: K and dC_T/dq (in G) exact (automatic differentiation); the inflow and
-    // collective columns (B, D) by central differences (each a residual pair; the collective
-    // moves the frames)
-    const Eigen::MatrixXd K = model.stiffness(q);
-    Eigen::MatrixXd B(n, m), G(m, n), D(m, m);
+    const double m0 = merit(rnorm, g_lam, g_th);
+    if (!have_jacobian || m0 > 1e-2 * merit_before) {
+      J = jacobian(c, model, q, lam, theta, u, sigma);
+      J.factored = lu.compute(J.K);
+      have_jacobian = fresh = true;
+    }
+    merit_before = m0;
     Eigen::VectorXd rhs(n + m);
     rhs.head(n) = -e.R;
     int row = 0;
-    Eigen::VectorXd dR_lam, dR_th;
-    double dct_lam = 0.0, dct_th = 0.0;
-    if (u.inflow) {  // the inflow is a setting of the model: no rebuild
-      const Equations p = evaluate(with_inflow(model, lam + h_lam), q, false);
-      const Equations mm = evaluate(with_inflow(model, lam - h_lam), q, false);
-      with_inflow(model, lam);
-      dR_lam = (p.R - mm.R) / (2 * h_lam);
-      dct_lam = (p.ct - mm.ct) / (2 * h_lam);
-    }
-    if (u.collective) {
-      const Equations p = evaluate(model_at(c, theta + h_theta, lam), q, false);
-      const Equations mm = evaluate(model_at(c, theta - h_theta, lam), q, false);
-      dR_th = (p.R - mm.R) / (2 * h_theta);
-      dct_th = (p.ct - mm.ct) / (2 * h_theta);
-    }
-    int col = 0;
-    if (u.inflow) B.col(col++) = dR_lam;
-    if (u.collective) B.col(col++) = dR_th;
-    if (u.inflow) {  // 2 lambda |lambda| - C_T = 0
-      G.row(row) = -e.dct;
-      col = 0;
-      D(row, col++) = 4.0 * std::abs(lam) - dct_lam;
-      if (u.collective) D(row, col) = -dct_th;
-      rhs(n + row++) = -g_lam;
-    }
-    if (u.collective) {  // C_T / sigma - target = 0
-      G.row(row) = e.dct / sigma;
-      col = 0;
-      if (u.inflow) D(row, col++) = dct_lam / sigma;
-      D(row, col) = dct_th / sigma;
-      rhs(n + row++) = -g_th;
-    }
-    const Eigen::VectorXd dx = bordered_solve(lu, K, B, G, D, rhs);
-    // backtracking on a merit that weighs the residual by the load scale and C_T by 1e-3
-    auto merit = [&](double r, double gl, double gt) {
-      return std::pow(r / force_scale, 2) + std::pow(gl / 1e-3, 2) + std::pow(gt / 1e-2, 2);
-    };
-    const double m0 = merit(rnorm, g_lam, g_th);
+    if (u.inflow) rhs(n + row++) = -g_lam;
+    if (u.collective) rhs(n + row++) = -g_th;
+    const Eigen::VectorXd dx = bordered_solve(lu, J.factored, J.K, J.B, J.G, J.D, rhs);
     double step = 1.0;
     for (int ls = 0; ls < 12; ++ls, step *= 0.5) {
       const Eigen::VectorXd qt = q + step * dx.head(n);
@@ -215,17 +234,23 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
       std::optional<beam::BladeModel> rebuilt;
       if (tt != theta) rebuilt.emplace(model_at(c, tt, lt));
       beam::BladeModel& mt = rebuilt ? *rebuilt : with_inflow(model, lt);
-      const Equations et = evaluate(mt, qt, false);
-      const double gl = u.inflow ? 2.0 * lt * std::abs(lt) - et.ct : 0.0;
-      const double gt = u.collective ? et.ct / sigma - *o.ct_over_sigma : 0.0;
-      const double mt_ = merit(et.R.norm(), gl, gt);
-      if (ls == 11 && !(mt_ < m0) && !std::isfinite(mt_))
+      Equations et = evaluate(mt, qt);
+      const double mt_ = merit(et.R.norm(), g_inflow(lt, et.ct), g_thrust(et.ct));
+      const bool descent = mt_ < m0;
+      if (!descent && !fresh) {  // a stale Jacobian: rebuild it here and take the step again
+        with_inflow(model, lam);
+        merit_before = 0.0;
+        break;
+      }
+      if (ls == 11 && !descent && !std::isfinite(mt_))
         throw ConvergenceError(fmt::format(
             "hover: the coupled Newton step gives no finite residual (|R| = {:.3e} of {:.3e} before it); "
             "try a smaller collective or thrust", rnorm, force_scale));
-      if (mt_ < m0 || ls == 11) {
+      if (descent || ls == 11) {
         q = qt, lam = lt, theta = tt;
         if (rebuilt) model = std::move(*rebuilt);
+        e = std::move(et);  // the next step's residual
+        fresh = false;
         break;
       }
       with_inflow(model, lam);

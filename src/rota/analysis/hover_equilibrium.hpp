@@ -32,7 +32,7 @@ struct HoverOptions {
   InflowModel inflow = InflowModel::momentum;
   double prescribed_inflow = 0.0;        // lambda, for InflowModel::prescribed
   // the first solve at the starting inflow and collective: loose, the coupled Newton finishes it
-  StaticOptions static_options{60, 1e-4, 64};
+  StaticOptions static_options{60, 1e-3, 64};
   int max_iterations = 40;               // coupled Newton iterations
   double tolerance = 1e-9;               // |R| relative to the load scale; C_T to 1e-12
   std::optional<HoverStart> start;       // none: from the undeformed blade, through the static pre-solve

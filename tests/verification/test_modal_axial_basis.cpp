@@ -1,0 +1,80 @@
+// The modal basis's axial mode ("axial mode used", MODEL.md 9.1) on a blade whose first axial
+// mode lies far above its bending and torsion modes: the shipped single-cell composite blade with
+// a 20 deg swept tip (10 + 1 elements, as bench/bench_hover.cpp), whose first axial mode is its
+// 42nd structural mode. A search among the lowest 30 modes used to miss it and leave the basis
+// without it, silently.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "rota/analysis/aeroelastic_stability.hpp"
+#include "rota/analysis/hover_equilibrium.hpp"
+#include "rota/core/error.hpp"
+#include "rota/io/blade_case.hpp"
+
+namespace {
+
+using namespace rota;
+
+const analysis::HoverResult& composite_hover() {
+  static const analysis::HoverResult h = [] {
+    const io::Case file = io::load_case(std::string(ROTA_EXAMPLES) + "/composite_blade_single_cell.yaml");
+    io::BladeSpec spec = io::required_blade(file);
+    spec.blade.elements = 10;
+    spec.blade.tip.sweep_deg = 20.0;  // 10 + 1 elements
+    beam::StructuralCase c = io::structural_case(file, spec);
+    io::AeroSpec a;
+    a.aero.enabled = true;
+    a.aero.airfoil.semichord = 0.135;
+    a.lock_number = 5.5;
+    io::enable_aero(c, a);
+    analysis::HoverOptions o;
+    o.collective_deg = 8.0;
+    return analysis::solve_hover(c, o);
+  }();
+  return h;
+}
+
+analysis::StabilityResult modal(int modes, int axial_modes) {
+  const analysis::HoverResult& h = composite_hover();
+  analysis::StabilityOptions so;
+  so.method = analysis::StabilityMethod::modal;
+  so.modes = modes;
+  so.axial_modes = axial_modes;
+  return analysis::aeroelastic_stability(*h.model, h.equilibrium.q, so);
+}
+
+std::complex<double> eigenvalue(const analysis::StabilityResult& r, const std::string& label) {
+  for (const auto& e : r.eigenvalues)
+    if (e.label == label) return e.s;
+  return {NAN, NAN};
+}
+
+}  // namespace
+
+// The asked axial mode is in the basis (7 vectors, one mostly axial), and it moves the modal
+// eigenvalues toward the full system's: the lag mode's Coriolis coupling with the axial motion.
+TEST(ModalAxialBasis, TheFirstAxialModeIsFoundFarUpTheSpectrum) {
+  const analysis::HoverResult& h = composite_hover();
+  const analysis::StabilityResult full = analysis::aeroelastic_stability(*h.model, h.equilibrium.q, {});
+  const analysis::StabilityResult m6 = modal(6, 0), m6a = modal(6, 1);
+  EXPECT_EQ(m6.basis, 6);
+  ASSERT_EQ(m6a.basis, 7);
+  // the axial eigenvalue of the modal system: tens per rev, mostly axial kinetic energy
+  double axial_share = 0.0, axial_frequency = 0.0;
+  for (const auto& e : m6a.eigenvalues)
+    if (e.participation.axial > axial_share) axial_share = e.participation.axial, axial_frequency = e.s.imag();
+  EXPECT_GT(axial_share, 0.5);
+  EXPECT_GT(axial_frequency, 20.0);
+  const std::complex<double> ref = eigenvalue(full, "1L");
+  const double without = std::abs(eigenvalue(m6, "1L") - ref) / std::abs(ref);
+  const double with = std::abs(eigenvalue(m6a, "1L") - ref) / std::abs(ref);
+  EXPECT_LT(with, without) << "with " << with << ", without " << without;
+}
+
+// More axial modes than the blade has: an input error, not a smaller basis.
+TEST(ModalAxialBasis, AskingForMoreAxialModesThanTheBladeHasIsAnError) {
+  EXPECT_THROW(modal(6, 1000), InputError);
+}

@@ -19,6 +19,7 @@
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/analysis/time_marching.hpp"
 #include "rota/io/aero_case.hpp"
+#include "../tests/example_blades.hpp"
 #include "rota/io/blade_case.hpp"
 
 namespace {
@@ -29,18 +30,7 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr int kModes = 8;
 
 const beam::StructuralCase& composite_case() {
-  static const beam::StructuralCase c = [] {
-    const io::Case file = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml");
-    io::BladeSpec spec = io::required_blade(file);
-    spec.blade.elements = 10;
-    beam::StructuralCase s = io::structural_case(file, spec);
-    io::AeroSpec a;
-    a.aero.enabled = true;
-    a.aero.airfoil.semichord = 0.135;
-    a.lock_number = 5.5;
-    io::enable_aero(s, a);
-    return s;
-  }();
+  static const beam::StructuralCase c = test::example_composite_blade("composite_blade_two_cell.yaml", 10);
   return c;
 }
 

@@ -18,28 +18,16 @@
 // Targets (issue 4): a point under 20 ms, the sweep under 0.5 s on one core, near-linear speed-up.
 #include <benchmark/benchmark.h>
 
+#include "../tests/example_blades.hpp"
 #include "rota/analysis/hover_analysis.hpp"
 #include "rota/analysis/sweep.hpp"
-#include "rota/io/blade_case.hpp"
 
 namespace {
 
 using namespace rota;
 
 const beam::StructuralCase& composite_case() {
-  static const beam::StructuralCase c = [] {
-    const io::Case file = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_single_cell.yaml");
-    io::BladeSpec spec = io::required_blade(file);
-    spec.blade.elements = 10;
-    spec.blade.tip.sweep_deg = 20.0;
-    beam::StructuralCase s = io::structural_case(file, spec);
-    io::AeroSpec a;
-    a.aero.enabled = true;
-    a.aero.airfoil.semichord = 0.135;
-    a.lock_number = 5.5;
-    io::enable_aero(s, a);
-    return s;
-  }();
+  static const beam::StructuralCase c = test::example_composite_blade("composite_blade_single_cell.yaml", 10, 20.0);
   return c;
 }
 

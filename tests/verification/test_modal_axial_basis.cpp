@@ -9,10 +9,10 @@
 #include <complex>
 #include <string>
 
+#include "../example_blades.hpp"
 #include "rota/analysis/aeroelastic_stability.hpp"
 #include "rota/analysis/hover_equilibrium.hpp"
 #include "rota/core/error.hpp"
-#include "rota/io/blade_case.hpp"
 
 namespace {
 
@@ -20,16 +20,7 @@ using namespace rota;
 
 const analysis::HoverResult& composite_hover() {
   static const analysis::HoverResult h = [] {
-    const io::Case file = io::load_case(std::string(ROTA_EXAMPLES) + "/composite_blade_single_cell.yaml");
-    io::BladeSpec spec = io::required_blade(file);
-    spec.blade.elements = 10;
-    spec.blade.tip.sweep_deg = 20.0;  // 10 + 1 elements
-    beam::StructuralCase c = io::structural_case(file, spec);
-    io::AeroSpec a;
-    a.aero.enabled = true;
-    a.aero.airfoil.semichord = 0.135;
-    a.lock_number = 5.5;
-    io::enable_aero(c, a);
+    const beam::StructuralCase c = test::example_composite_blade("composite_blade_single_cell.yaml", 10, 20.0);
     analysis::HoverOptions o;
     o.collective_deg = 8.0;
     return analysis::solve_hover(c, o);

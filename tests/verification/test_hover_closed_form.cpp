@@ -172,3 +172,27 @@ TEST(HoverClosedForm, NegativelyDampedModeIsReportedUnstable) {
   EXPECT_EQ(h.stability.eigenvalues.front().label, "1F");
   EXPECT_NEAR(h.stability.eigenvalues.front().s.real(), gamma / 16.0, 1e-3 * gamma / 16.0);
 }
+
+// A prescribed inflow equal to the converged momentum inflow gives back the same equilibrium: the
+// path with no coupled unknowns (the Newton iteration on the blade dofs alone) and the coupled
+// one meet. An elastic blade at 8 deg; C_T and the tip to 1e-7 relative (the tolerance of both
+// solves is 1e-9 of the load scale), and the momentum relation 2 lambda^2 = C_T holds.
+TEST(HoverClosedForm, PrescribedInflowAtTheMomentumValueReproducesTheCoupledEquilibrium) {
+  beam::EngineeringProperties ep;
+  ep.mass = 10.0, ep.EA = 5e8, ep.GJ = 2.0e4, ep.EI_flap = 3.0e4, ep.EI_lag = 2.0e5, ep.k_m1 = 0.01, ep.k_m2 = 0.05;
+  beam::StructuralCase c = test::uniform_blade(beam::from_engineering(ep), 0.25, 5.0, 10, 300);
+  c.aero.enabled = true;
+  c.aero.airfoil.semichord = 0.15;
+  c.aero.air_density = 1.225;
+  const analysis::HoverResult coupled = analysis::solve_hover(c, at_collective(8.0));
+  EXPECT_NEAR(2.0 * coupled.inflow * coupled.inflow, coupled.thrust_coefficient, 1e-12);
+  analysis::HoverOptions o = at_collective(8.0);
+  o.inflow = analysis::InflowModel::prescribed;
+  o.prescribed_inflow = coupled.inflow;
+  const analysis::HoverResult prescribed = analysis::solve_hover(c, o);
+  EXPECT_DOUBLE_EQ(prescribed.inflow, coupled.inflow);
+  EXPECT_NEAR(prescribed.thrust_coefficient, coupled.thrust_coefficient, 1e-7 * coupled.thrust_coefficient);
+  EXPECT_NEAR(prescribed.equilibrium.tip.u3, coupled.equilibrium.tip.u3, 1e-7 * std::abs(coupled.equilibrium.tip.u3));
+  EXPECT_NEAR(prescribed.equilibrium.tip.twist, coupled.equilibrium.tip.twist,
+              1e-7 * std::abs(coupled.equilibrium.tip.twist) + 1e-12);
+}

@@ -79,6 +79,7 @@ Jacobian jacobian(const beam::StructuralCase& c, beam::BladeModel& model, const 
     dR_th = (p.R - mm.R) / (2 * h_theta);
     dct_th = (p.ct - mm.ct) / (2 * h_theta);
   }
+  if (m == 0) return J;  // a prescribed inflow at a given collective: K alone
   const Eigen::RowVectorXd dct = thrust_coefficient_per_force(model) * model.airload_resultant(q, true).force_gradient.row(2);
   int col = 0, row = 0;
   if (u.inflow) J.B.col(col++) = dR_lam;

@@ -84,10 +84,17 @@ def finish(ax, xlabel, ylabel):
     ax.grid(True, alpha=0.3)
 
 
+def branch_style(k):
+    """Colour, line style and marker of branch k: the ten colours of the cycle, then again with
+    dashed lines and squares, then dotted with triangles, so that no two branches look alike."""
+    lines, markers = ["-", "--", ":"], ["o", "s", "^"]
+    return dict(color=f"C{k % 10}", linestyle=lines[(k // 10) % 3], marker=markers[(k // 10) % 3])
+
+
 def plot_against_parameter(directory, name, part, ylabel, values, ok, branches, param, title):
     fig, ax = plt.subplots(figsize=(8.0, 5.5))
     for k, (label, b) in enumerate(branches.items()):
-        ax.plot(values, b[part], "-o", color=f"C{k % 10}", markersize=3, label=label)
+        ax.plot(values, b[part], markersize=3, label=label, **branch_style(k))
     mark_failures(ax, values, ok)
     if part == "real":
         ax.axhline(0.0, color="0.4", linewidth=0.9)  # the stability boundary
@@ -99,8 +106,10 @@ def plot_against_parameter(directory, name, part, ylabel, values, ok, branches, 
     return out
 
 
-def label_points(ax, xs, ys, values, color):
-    """Writes the parameter value beside a few points of a branch, evenly spread."""
+def label_points(ax, xs, ys, values, color, spans):
+    """Writes the parameter value beside a few points of a branch, evenly spread; a point too close
+    to one already labelled (within 4 % of the plot's width and 3 % of its height) is skipped, so
+    that a branch that hardly moves gets one label instead of a smudge."""
     good = [i for i in range(len(values)) if math.isfinite(xs[i]) and math.isfinite(ys[i])]
     if not good:
         return
@@ -108,17 +117,30 @@ def label_points(ax, xs, ys, values, color):
     chosen = good[::step]
     if good[-1] not in chosen:
         chosen.append(good[-1])
-    for i in chosen:
+    placed = []
+    for i in reversed(chosen):  # the last value first: it shows where the branch ends
+        if any(abs(xs[i] - x) < 0.04 * spans[0] and abs(ys[i] - y) < 0.03 * spans[1] for x, y in placed):
+            continue
+        placed.append((xs[i], ys[i]))
         ax.annotate(f"{values[i]:g}", (xs[i], ys[i]), textcoords="offset points", xytext=(4, 3),
                     fontsize=6.5, color=color)
 
 
+def data_spans(branches):
+    """The width and height of all the branches' points (1 where they have none)."""
+    xs = [x for b in branches.values() for x in b["real"] if math.isfinite(x)]
+    ys = [y for b in branches.values() for y in b["imag"] if math.isfinite(y)]
+    span = lambda v: (max(v) - min(v)) if v and max(v) > min(v) else 1.0
+    return span(xs), span(ys)
+
+
 def plot_root_locus(directory, values, branches, param, title):
     fig, ax = plt.subplots(figsize=(8.0, 6.0))
+    spans = data_spans(branches)
     for k, (label, b) in enumerate(branches.items()):
-        color = f"C{k % 10}"
-        ax.plot(b["real"], b["imag"], "-o", color=color, markersize=3, label=label)
-        label_points(ax, b["real"], b["imag"], values, color)
+        style = branch_style(k)
+        ax.plot(b["real"], b["imag"], markersize=3, label=label, **style)
+        label_points(ax, b["real"], b["imag"], values, style["color"], spans)
     ax.axvline(0.0, color="0.4", linewidth=0.9)
     finish(ax, "real part [per rev]", "imaginary part [per rev]")
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, borderaxespad=0.0)

@@ -30,7 +30,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
-from plot_common import save  # noqa: E402
+from plot_common import branch_style, save  # noqa: E402
 
 MAX_SHAPES = 6  # modes drawn in mode_shapes.png
 MAX_RAYS = 20   # n/rev rays drawn in fan.png
@@ -151,8 +151,7 @@ def plot_modes(directory):
             text = f"{m}: {label}, {hz:.4g} Hz"
             if per_rev > 0:
                 text += f" ({per_rev:.3g}/rev)"
-            ax.plot(curves[m]["r"], curves[m][key], "-", color=f"C{k}", marker=".", markersize=3,
-                    label=text)
+            ax.plot(curves[m]["r"], curves[m][key], markersize=3, label=text, **branch_style(k))
         ax.set_ylabel(f"{title} (normalized)")
         ax.grid(True, alpha=0.3)
         ax.axhline(0.0, color="0.6", linewidth=0.8)
@@ -170,7 +169,8 @@ def plot_fan(directory):
     branches = {}
     for line, r in rows:
         b = int(number(r, "branch", path, line))
-        entry = branches.setdefault(b, {"label": r["label"], "rpm": [], "hz": []})
+        entry = branches.setdefault(b, {"label": r["label"], "rpm": [], "hz": [], "modes": []})
+        entry["modes"].append(r.get("mode_label") or "")
         entry["rpm"].append(number(r, "rpm", path, line))
         entry["hz"].append(number(r, "frequency_hz", path, line))
     if not branches:
@@ -190,7 +190,10 @@ def plot_fan(directory):
                         xytext=(2, 2), fontsize=7, color="0.45")
     for k, b in enumerate(sorted(branches)):
         br = branches[b]
-        ax.plot(br["rpm"], br["hz"], "-o", color=f"C{k % 10}", markersize=2.5, label=br["label"])
+        # a branch that changes character (a veering) is named by both: "1F -> 1L"
+        last = br["modes"][-1] if br["modes"] else ""
+        name = f"{br['label']} \u2192 {last}" if last and last != br["label"] else br["label"]
+        ax.plot(br["rpm"], br["hz"], markersize=2.5, label=name, **branch_style(k))
     ax.set_xlim(min(0.0, rpm_min), rpm_max * 1.05 if rpm_max > 0 else 1.0)
     ax.set_ylim(0.0, top)
     ax.set_xlabel("rotor speed [rpm]")

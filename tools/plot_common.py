@@ -17,3 +17,10 @@ def save(fig, path):
         plt.close(fig)
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+def branch_style(k):
+    """Colour, line style and marker of curve k of a family: the ten colours of the cycle, then
+    again with dashed lines and squares, then dotted with triangles, so that no two look alike."""
+    lines, markers = ["-", "--", ":"], ["o", "s", "^"]
+    return dict(color=f"C{k % 10}", linestyle=lines[(k // 10) % 3], marker=markers[(k // 10) % 3])

@@ -20,7 +20,7 @@ import math
 import os
 import sys
 
-from plot_common import save  # first: selects the file-only backend before pyplot is imported
+from plot_common import branch_style, save  # first: selects the file-only backend before pyplot is imported
 import matplotlib.pyplot as plt  # noqa: E402
 from plot_blade import InputError, number, read_table  # noqa: E402
 
@@ -82,13 +82,6 @@ def finish(ax, xlabel, ylabel):
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
-
-
-def branch_style(k):
-    """Colour, line style and marker of branch k: the ten colours of the cycle, then again with
-    dashed lines and squares, then dotted with triangles, so that no two branches look alike."""
-    lines, markers = ["-", "--", ":"], ["o", "s", "^"]
-    return dict(color=f"C{k % 10}", linestyle=lines[(k // 10) % 3], marker=markers[(k // 10) % 3])
 
 
 def plot_against_parameter(directory, name, part, ylabel, values, ok, branches, param, title):

@@ -73,6 +73,13 @@ void print_fan(const BladeRun& run, const analysis::FanResult& r) {
     for (double m : b.mac) worst = std::min(worst, m);
   }
   std::cout << fmt::format("\nLowest correlation between neighbouring speeds (MAC): {:.3f}\n", worst);
+  for (const auto& b : r.branches) {
+    const int k = b.changed_from();
+    if (k >= 0)
+      std::cout << fmt::format("Branch {} is the {} mode from {:g} rpm on (the modes exchange character there: a "
+                               "veering, the frequencies do not cross)\n",
+                               b.label, b.mode_label.back(), r.rpm[std::size_t(k)]);
+  }
 }
 
 }  // namespace

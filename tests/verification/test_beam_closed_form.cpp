@@ -221,5 +221,33 @@ TEST(BeamFanDiagram, BranchesFollowTheModeShapesThroughACrossing) {
       EXPECT_NEAR(b.frequency_hz.back() / f1L, 1.0, 1e-9);
     }
     EXPECT_GT(*std::min_element(b.mac.begin(), b.mac.end()), 0.9) << b.label;
+    // untwisted, flap and lag do not couple: each branch keeps its character
+    EXPECT_EQ(b.changed_from(), -1) << b.label;
+    EXPECT_EQ(b.mode_label.back(), b.label);
   }
+}
+
+// With pretwist the flap and lag bending couple, and where their frequencies meet they veer
+// instead of crossing: the branch followed from 1F (by shape, step by step through the mixed
+// modes) ends on the lower, lag-like mode, and the fan says so: its mode labels change from 1F to
+// 1L where the modes exchange character (and the other branch's from 1L to 1F), never back.
+TEST(BeamFanDiagram, AVeeringIsReportedAsAChangeOfCharacter) {
+  StructuralCase c = uniform_case(10, 0.0, 0.02);
+  c.blade.pretwist = {{0.0, 0.0}, {1.0, -30.0}};
+  std::vector<double> rpm;
+  for (double r = 0; r <= 90.0; r += 5.0) rpm.push_back(r);
+  const analysis::FanResult fan = analysis::fan_diagram(c, rpm, 4);
+  const analysis::FanBranch *flap = nullptr, *lag = nullptr;
+  for (const auto& b : fan.branches) {
+    if (b.label == "1F") flap = &b;
+    if (b.label == "1L") lag = &b;
+  }
+  ASSERT_TRUE(flap && lag);
+  EXPECT_EQ(flap->mode_label.back(), "1L");
+  EXPECT_EQ(lag->mode_label.back(), "1F");
+  const int k = flap->changed_from();
+  ASSERT_GT(k, 0);
+  EXPECT_EQ(lag->changed_from(), k);
+  // the frequencies do not cross: the branch that started lower stays lower
+  for (std::size_t i = 0; i < rpm.size(); ++i) EXPECT_LT(flap->frequency_hz[i], lag->frequency_hz[i]) << rpm[i];
 }

@@ -32,6 +32,12 @@ double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::Matr
 
 }  // namespace
 
+int FanBranch::changed_from() const {
+  int k = int(mode_label.size());
+  while (k > 0 && !mode_label[std::size_t(k - 1)].empty() && mode_label[std::size_t(k - 1)] != label) --k;
+  return k < int(mode_label.size()) ? k : -1;
+}
+
 FanResult fan_diagram(const beam::StructuralCase& c, const std::vector<double>& rpm, int count,
                       const std::function<void(int, int)>& progress) {
   const int n = int(rpm.size());
@@ -56,7 +62,7 @@ FanResult fan_diagram(const beam::StructuralCase& c, const std::vector<double>& 
   if (n == 0) return fan;
   std::vector<Eigen::VectorXd> last;
   for (int b = 0; b < count && b < int(at[0].modes.size()); ++b) {
-    fan.branches.push_back({at[0].modes[b].label, {at[0].modes[b].frequency_hz}, {1.0}});
+    fan.branches.push_back({at[0].modes[b].label, {at[0].modes[b].frequency_hz}, {1.0}, {at[0].modes[b].label}});
     last.push_back(at[0].modes[b].shape);
   }
   for (int k = 1; k < n; ++k) {
@@ -69,6 +75,7 @@ FanResult fan_diagram(const beam::StructuralCase& c, const std::vector<double>& 
       const int m = assigned[b];
       fan.branches[b].frequency_hz.push_back(m >= 0 ? modes[m].frequency_hz : std::nan(""));
       fan.branches[b].mac.push_back(m >= 0 ? correlation(b, m) : 0.0);
+      fan.branches[b].mode_label.push_back(m >= 0 ? modes[m].label : std::string());
       if (m >= 0) last[b] = modes[m].shape;
     }
   }

@@ -13,6 +13,12 @@ struct FanBranch {
   std::string label;                 // label at the first speed
   std::vector<double> frequency_hz;  // one per speed
   std::vector<double> mac;           // correlation with the previous speed (1 at the first)
+  // the followed mode's own label at each speed (dominant field, numbered at that speed; "" where
+  // none was matched). Where it differs from `label` the branch has changed character: at a
+  // veering the frequencies do not cross and the two modes exchange their shapes.
+  std::vector<std::string> mode_label;
+  // the first speed index from which mode_label differs from label for good, or -1
+  int changed_from() const;
 };
 
 struct FanResult {

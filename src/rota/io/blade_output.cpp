@@ -93,7 +93,8 @@ Json modes_result_json(const analysis::ModesResult& r) {
 Json fan_result_json(const analysis::FanResult& r) {
   Json branches = Json::array();
   for (const auto& b : r.branches) {
-    branches.push_back({{"label", b.label}, {"frequency_hz", numbers(b.frequency_hz)}, {"mac", numbers(b.mac)}});
+    branches.push_back({{"label", b.label}, {"frequency_hz", numbers(b.frequency_hz)}, {"mac", numbers(b.mac)},
+                        {"mode_label", b.mode_label}});
   }
   return {{"rpm", numbers(r.rpm)}, {"branches", branches}};
 }
@@ -127,14 +128,15 @@ void write_modes_csvs(const std::filesystem::path& dir, const analysis::ModesRes
 }
 
 void write_fan_csv(const std::filesystem::path& dir, const analysis::FanResult& r) {
-  std::string t = "branch,label,rpm,frequency_hz,frequency_per_rev,mac\n";
+  std::string t = "branch,label,rpm,frequency_hz,frequency_per_rev,mac,mode_label\n";
   for (std::size_t b = 0; b < r.branches.size(); ++b) {
     const auto& br = r.branches[b];
     for (std::size_t k = 0; k < r.rpm.size() && k < br.frequency_hz.size(); ++k) {
       const double rpm = r.rpm[k], f = br.frequency_hz[k];
       const std::string per_rev = rpm > 0 ? num(f / (rpm / 60.0)) : "";
       const std::string mac = k < br.mac.size() ? num(br.mac[k]) : "";
-      t += fmt::format("{},{},{},{},{},{}\n", b + 1, quoted(br.label), num(rpm), num(f), per_rev, mac);
+      const std::string mode = k < br.mode_label.size() ? quoted(br.mode_label[k]) : "";
+      t += fmt::format("{},{},{},{},{},{},{}\n", b + 1, quoted(br.label), num(rpm), num(f), per_rev, mac, mode);
     }
   }
   write_file_atomic(dir / "fan.csv", t);

@@ -373,10 +373,12 @@ TEST_F(BladeCli, FanJsonTableAndFiles) {
     EXPECT_TRUE(b["label"].is_string());
     EXPECT_EQ(b["frequency_hz"].size(), 4u);
     EXPECT_EQ(b["mac"].size(), 4u);
+    ASSERT_EQ(b["mode_label"].size(), 4u);
+    EXPECT_EQ(b["mode_label"][0], b["label"]);  // named by its mode at the first speed
   }
   EXPECT_NE(o.err.find("speed 4/4"), std::string::npos) << o.err;  // progress, not a terminal: log lines
   const std::string fan = slurp(out / "fan.csv");
-  EXPECT_EQ(fan.rfind("branch,label,rpm,frequency_hz,frequency_per_rev,mac\n", 0), 0u);
+  EXPECT_EQ(fan.rfind("branch,label,rpm,frequency_hz,frequency_per_rev,mac,mode_label\n", 0), 0u);
   EXPECT_EQ(std::count(fan.begin(), fan.end(), '\n'), 1 + 4 * 4);
   EXPECT_TRUE(nlohmann::json::accept(slurp(out / "result.json")));
   if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0) {

@@ -47,7 +47,7 @@ def read_sweep(directory):
     header = list(rows[0][1].keys())
     labels = [c[: -len("_imag")] for c in header
               if c.endswith("_imag") and c[: -len("_imag")] + "_real" in header]
-    branch_columns = {f"{b}_{part}" for b in labels for part in ("real", "imag", "zeta")}
+    branch_columns = {f"{b}_{part}" for b in labels for part in ("real", "imag", "zeta", "mode")}
     scalars = [c for c in header if c not in ("value", "ok") and c not in branch_columns]
 
     def column(name):
@@ -55,8 +55,16 @@ def read_sweep(directory):
 
     values = [number(r, "value", path, line) for line, r in rows]
     ok = [number(r, "ok", path, line) != 0 for line, r in rows]
-    branches = {b: {"real": column(b + "_real"), "imag": column(b + "_imag")} for b in labels}
+    branches = {b: {"real": column(b + "_real"), "imag": column(b + "_imag"),
+                    "mode": [(r.get(b + "_mode") or "").strip() for _, r in rows]} for b in labels}
     return values, ok, {s: column(s) for s in scalars}, branches
+
+
+def legend_name(label, branch):
+    """The branch's name, and the label of its mode at the last point when that differs (the
+    branch changed character: modes that veer exchange their shapes): "1F -> 1T"."""
+    modes = [m for m in branch.get("mode", []) if m]
+    return f"{label} \u2192 {modes[-1]}" if modes and modes[-1] != label else label
 
 
 def mark_failures(ax, values, ok):
@@ -87,7 +95,7 @@ def finish(ax, xlabel, ylabel):
 def plot_against_parameter(directory, name, part, ylabel, values, ok, branches, param, title):
     fig, ax = plt.subplots(figsize=(8.0, 5.5))
     for k, (label, b) in enumerate(branches.items()):
-        ax.plot(values, b[part], markersize=3, label=label, **branch_style(k))
+        ax.plot(values, b[part], markersize=3, label=legend_name(label, b), **branch_style(k))
     mark_failures(ax, values, ok)
     if part == "real":
         ax.axhline(0.0, color="0.4", linewidth=0.9)  # the stability boundary
@@ -132,7 +140,7 @@ def plot_root_locus(directory, values, branches, param, title):
     spans = data_spans(branches)
     for k, (label, b) in enumerate(branches.items()):
         style = branch_style(k)
-        ax.plot(b["real"], b["imag"], markersize=3, label=label, **style)
+        ax.plot(b["real"], b["imag"], markersize=3, label=legend_name(label, b), **style)
         label_points(ax, b["real"], b["imag"], values, style["color"], spans)
     ax.axvline(0.0, color="0.4", linewidth=0.9)
     finish(ax, "real part [per rev]", "imaginary part [per rev]")

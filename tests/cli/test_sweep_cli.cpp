@@ -102,7 +102,7 @@ TEST_F(SweepCli, TableAndFiles) {
   const json j = json::parse(slurp(out / "result.json"));
   EXPECT_EQ(j["values"], json({0, 15, 30, 45}));
   const std::string csv = slurp(out / "sweep.csv");
-  EXPECT_EQ(csv.rfind("value,ok,tip_u1,tip_u2,tip_u3,tip_twist,1F_real,1F_imag,1F_zeta,1L_real,", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("value,ok,tip_u1,tip_u2,tip_u3,tip_twist,1F_real,1F_imag,1F_zeta,1F_mode,1L_real,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   if (have_matplotlib()) {
     for (const char* png : {"sweep_real.png", "sweep_imag.png", "root_locus.png"}) {

@@ -293,10 +293,15 @@ TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
   // 1F appears twice at the second point: matched by correlation among the two left
   EXPECT_DOUBLE_EQ(by_label[1].imag_per_rev[1], 1.1);
   EXPECT_DOUBLE_EQ(by_label[2].imag_per_rev[1], 2.8);
-  // by correlation alone, the shapes decide
+  // by correlation alone, the shapes decide, and each branch records the label of the mode it
+  // follows: the branch named 1L ends on the eigenvalue labelled 1F (the modes exchanged character)
   const auto by_shape = analysis::track_modes(p, false);
   EXPECT_DOUBLE_EQ(by_shape[0].imag_per_rev[1], 1.1);
   EXPECT_DOUBLE_EQ(by_shape[1].imag_per_rev[1], 0.6);
+  EXPECT_EQ(by_shape[0].label, "1L");
+  EXPECT_EQ(by_shape[0].mode_label, (std::vector<std::string>{"1L", "1F"}));
+  EXPECT_EQ(by_shape[1].mode_label, (std::vector<std::string>{"1F", "1L"}));
+  EXPECT_EQ(by_label[0].mode_label, (std::vector<std::string>{"1L", "1L"}));  // by label: kept
 }
 
 // The continuation schedule: every point once; each worker's points a chain of neighbours (from

@@ -197,6 +197,7 @@ void record(SweepBranch& branch, std::size_t k, const SweepEigen& e, double mac)
   branch.imag_per_rev[k] = e.imag_per_rev;
   branch.damping_ratio[k] = e.damping_ratio;
   branch.mac[k] = mac;
+  branch.mode_label[k] = e.label;
 }
 
 // follow_labels: each branch whose previous label is carried by exactly one eigenvalue of the next
@@ -243,7 +244,7 @@ std::vector<SweepBranch> track_modes(const std::vector<SweepPoint>& points, bool
   std::vector<const SweepEigen*> last;  // each branch's eigenvalue at the latest point it was found
   for (const std::string& label : unique_labels(first->eigen)) {
     branches.push_back({label, std::vector<double>(n, nan), std::vector<double>(n, nan),
-                        std::vector<double>(n, nan), std::vector<double>(n, nan)});
+                        std::vector<double>(n, nan), std::vector<double>(n, nan), std::vector<std::string>(n)});
   }
   for (std::size_t b = 0; b < branches.size(); ++b) {
     record(branches[b], start, first->eigen[b], 1.0);

@@ -36,6 +36,10 @@ struct SweepBranch {
   std::string label;  // at the first converged point (made unique across branches)
   std::vector<double> real_per_rev, imag_per_rev, damping_ratio;
   std::vector<double> mac;  // correlation with the branch at the previous converged point (1 at the first)
+  // the label of the eigenvalue the branch follows at each point ("" where it has none): where
+  // it differs from `label` the branch has changed character (modes that veer and exchange
+  // their shapes), and the plots name the branch by both
+  std::vector<std::string> mode_label;
 };
 
 // Solves point(values[k]) for every k on `threads` threads (<= 0: the hardware concurrency) and

@@ -50,7 +50,8 @@ Json sweep_result_json(const std::vector<analysis::SweepPoint>& points,
                    {"real_per_rev", series(b.real_per_rev)},
                    {"imag_per_rev", series(b.imag_per_rev)},
                    {"damping_ratio", series(b.damping_ratio)},
-                   {"mac", series(b.mac)}});
+                   {"mac", series(b.mac)},
+                   {"mode_label", b.mode_label}});
   }
   return {{"values", values}, {"points", pts}, {"branches", brs}};
 }
@@ -61,7 +62,8 @@ void write_sweep_csv(const std::filesystem::path& dir, const std::vector<analysi
   std::string t = "value,ok";
   for (const std::string& n : names) t += "," + field(n);
   for (const analysis::SweepBranch& b : branches) {
-    t += fmt::format(",{},{},{}", field(b.label + "_real"), field(b.label + "_imag"), field(b.label + "_zeta"));
+    t += fmt::format(",{},{},{},{}", field(b.label + "_real"), field(b.label + "_imag"), field(b.label + "_zeta"),
+                     field(b.label + "_mode"));
   }
   t += "\n";
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -69,7 +71,8 @@ void write_sweep_csv(const std::filesystem::path& dir, const std::vector<analysi
     t += fmt::format("{},{}", cell(p.value), p.ok ? 1 : 0);
     for (const std::string& n : names) t += "," + cell(analysis::scalar(p, n));
     for (const analysis::SweepBranch& b : branches) {
-      t += fmt::format(",{},{},{}", cell(b.real_per_rev[k]), cell(b.imag_per_rev[k]), cell(b.damping_ratio[k]));
+      t += fmt::format(",{},{},{},{}", cell(b.real_per_rev[k]), cell(b.imag_per_rev[k]), cell(b.damping_ratio[k]),
+                       k < b.mode_label.size() ? field(b.mode_label[k]) : std::string());
     }
     t += "\n";
   }

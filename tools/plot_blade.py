@@ -192,7 +192,7 @@ def plot_fan(directory):
         br = branches[b]
         # a branch that changes character (a veering) is named by both: "1F -> 1L"
         last = br["modes"][-1] if br["modes"] else ""
-        name = f"{br['label']} \u2192 {last}" if last and last != br["label"] else br["label"]
+        name = f"{br['label']} \u2192 {last}" if last and last[-1:] != br["label"][-1:] else br["label"]
         ax.plot(br["rpm"], br["hz"], markersize=2.5, label=name, **branch_style(k))
     ax.set_xlim(min(0.0, rpm_min), rpm_max * 1.05 if rpm_max > 0 else 1.0)
     ax.set_ylim(0.0, top)

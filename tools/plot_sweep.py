@@ -61,10 +61,11 @@ def read_sweep(directory):
 
 
 def legend_name(label, branch):
-    """The branch's name, and the label of its mode at the last point when that differs (the
-    branch changed character: modes that veer exchange their shapes): "1F -> 1T"."""
+    """The branch's name, and the label of its mode at the last point when that is of another
+    field (the branch changed character: modes that veer exchange their shapes): "1F -> 1T"."""
     modes = [m for m in branch.get("mode", []) if m]
-    return f"{label} \u2192 {modes[-1]}" if modes and modes[-1] != label else label
+    # the field letters only: a renumbering within one field (two flap modes passing in |s|) is no change
+    return f"{label} \u2192 {modes[-1]}" if modes and modes[-1][-1:] != label.rstrip("_0123456789")[-1:] else label
 
 
 def mark_failures(ax, values, ok):

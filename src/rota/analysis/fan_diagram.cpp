@@ -33,8 +33,10 @@ double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::Matr
 }  // namespace
 
 int FanBranch::changed_from() const {
+  // the field letters: a renumbering within one field (two flap modes passing) is no change
+  auto field = [](const std::string& l) { return l.empty() ? '\0' : l.back(); };
   int k = int(mode_label.size());
-  while (k > 0 && !mode_label[std::size_t(k - 1)].empty() && mode_label[std::size_t(k - 1)] != label) --k;
+  while (k > 0 && !mode_label[std::size_t(k - 1)].empty() && field(mode_label[std::size_t(k - 1)]) != field(label)) --k;
   return k < int(mode_label.size()) ? k : -1;
 }
 

@@ -17,7 +17,8 @@ struct FanBranch {
   // none was matched). Where it differs from `label` the branch has changed character: at a
   // veering the frequencies do not cross and the two modes exchange their shapes.
   std::vector<std::string> mode_label;
-  // the first speed index from which mode_label differs from label for good, or -1
+  // the first speed index from which mode_label's field letter (F, L, T, A) differs from label's
+  // for good, or -1
   int changed_from() const;
 };
 

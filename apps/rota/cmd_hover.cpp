@@ -9,6 +9,7 @@
 #include "rota/analysis/hover_analysis.hpp"
 #include "rota/io/hover_output.hpp"
 #include "rota/io/plots.hpp"
+#include "rota/io/schema.hpp"
 #include "rota/io/section_output.hpp"
 #include "sweep_analyses.hpp"
 
@@ -49,6 +50,20 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
   std::cout << (h.stability.stable() ? "\nThe blade is stable.\n" : "\nThe blade is UNSTABLE (a real part > 0).\n");
 }
 
+// One hover analysis of the run. An input error that shows only once the blade is built (more
+// axial modes asked for the modal basis than the blade has) comes without a place: it is put at
+// the case's `stability` key that asked for them.
+analysis::HoverAnalysis located_hover_analysis(const BladeRun& run, const analysis::HoverOptions& o) {
+  try {
+    return analysis::hover_analysis(run.structure, o, run.spec.aero.stability);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty()) throw;
+    const YAML::Node stability = run.c.root["stability"];
+    const YAML::Node key = stability.IsMap() ? stability["axial_modes"] : YAML::Node();
+    throw InputError(key.IsDefined() ? io::location(key, run.c.file) : SourceLocation{run.c.file}, e.message());
+  }
+}
+
 }  // namespace
 
 analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
@@ -60,7 +75,7 @@ analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
 analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::SweepState& state) {
   analysis::HoverOptions o = run.spec.aero.hover;
   if (const auto* start = std::any_cast<analysis::HoverStart>(&state)) o.start = *start;
-  const analysis::HoverAnalysis h = analysis::hover_analysis(run.structure, o, run.spec.aero.stability);
+  const analysis::HoverAnalysis h = located_hover_analysis(run, o);
   state = analysis::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
   const analysis::HoverResult& e = h.equilibrium;
   const beam::NodeDeflection& t = e.equilibrium.tip;
@@ -83,8 +98,7 @@ int run_hover(const BladeOptions& o) {
 
   spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
                                                                         analysis::StabilityMethod::full ? "full" : "modal");
-  const analysis::HoverAnalysis h =
-      analysis::hover_analysis(run.structure, run.spec.aero.hover, run.spec.aero.stability);
+  const analysis::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover);
 
   if (h.equilibrium.max_angle_of_attack_deg > kStallWarningDeg)
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "

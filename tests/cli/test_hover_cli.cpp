@@ -126,6 +126,12 @@ TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
       EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
     }
   }
+  // more axial modes than the 6-element blade has: found only once it is built, still exit code 2
+  // at the line that asked for them
+  const Output ax = rota("hover --no-plots " + write("axial.yaml", replace(h, "modes: 6}", "modes: 6, axial_modes: 20}")));
+  EXPECT_EQ(ax.code, 2) << ax.err;
+  EXPECT_NE(ax.err.find("axial.yaml:9:"), std::string::npos) << ax.err;
+  EXPECT_NE(ax.err.find("axial mode(s) asked for the modal basis"), std::string::npos) << ax.err;
   // a structural case without `aero`: hover says what it needs
   const Output r = rota("hover " + write("plain.yaml", set_line(set_line(set_line(h, 9, ""), 8, ""), 7, "")));
   EXPECT_EQ(r.code, 2);

@@ -1,6 +1,7 @@
 // The nonsymmetric eigensolver called from several threads at once (hover sweeps solve their
-// points' eigenproblems in parallel) must give the serial results bit for bit; it serializes on
-// the BLAS lock (core/blas_lock.hpp), which this test caught missing on a fresh Debian 12 machine.
+// points' eigenproblems in parallel) must give the serial results bit for bit. With Debian's serial
+// OpenBLAS it did not without a lock (this test caught it on a fresh Debian 12 machine); with the
+// threaded OpenBLAS at one thread a call (core/blas_threads.hpp) it does, lock-free.
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,8 +1,8 @@
 #pragma once
 // Eigenvalues and right eigenvectors of a real nonsymmetric matrix by LAPACK's dgeev (OpenBLAS):
 // about three times faster than Eigen's EigenSolver at the sizes of a blade's first-order system
-// (300 x 300: 27 ms against 77 ms). Safe to call from several threads at once: it does not take
-// the BLAS lock (core/blas_lock.hpp says why; tests/unit/test_dense_eigen_threads.cpp checks it).
+// (300 x 300: 27 ms against 77 ms). Safe to call from several threads at once, without a lock:
+// the threaded OpenBLAS is reentrant (core/blas_threads.hpp; tests/unit/test_dense_eigen_threads.cpp).
 #include <Eigen/Dense>
 
 namespace rota {

@@ -7,10 +7,15 @@
 //  - epps_chandra_24: the Epps & Chandra aluminium beam with a 45 deg swept tip, 20 + 4 elements,
 //    750 rpm (a published open beam code needs 4.7 ms for its steady solution and 18.5 ms for its
 //    eigenvalues on this case).
-// Counters: dofs of the model. Targets (issue 3): both under 10 ms on one core.
+//  - elastica_16: a non-rotating isotropic cantilever (EA L^2 / EI = 1e6) under a dead tip force
+//    P L^2 / EI = 1 (tip deflection 0.30 L, tip rotation 26 deg), 16 elements, static equilibrium
+//    from the undeformed beam.
+// Counters: dofs of the model. Targets: the rotating cases under 10 ms, the elastica under 20 ms,
+// on one core.
 #include <benchmark/benchmark.h>
 
 #include "rota/analysis/free_vibration.hpp"
+#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/section_link.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -81,6 +86,23 @@ void BM_epps_chandra_24(benchmark::State& state) {
 
 }  // namespace
 
+void BM_elastica_16(benchmark::State& state) {
+  beam::EngineeringProperties p;
+  p.EA = 1e6, p.EI_flap = 100.0, p.EI_lag = 200.0, p.GJ = 200.0, p.mass = 1.0, p.k_m1 = p.k_m2 = 0.01;
+  beam::StructuralCase c;
+  c.rotor.radius = 10.0;
+  c.blade.elements = 16;
+  c.blade.stations = {{0.0, beam::from_engineering(p), "s"}};
+  c.loads.tip_force = Eigen::Vector3d(0.0, 0.0, 1.0);  // P L^2 / EI = 1
+  const beam::BladeModel model(c);
+  for (auto _ : state) {
+    const analysis::StaticResult r = analysis::solve_static(model);
+    benchmark::DoNotOptimize(r.tip.u3);
+  }
+  state.counters["dofs"] = model.dofs();
+}
+
 BENCHMARK(BM_composite_blade_10_plus_1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_epps_chandra_24)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_elastica_16)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -54,7 +54,13 @@ TEST_F(HoverCli, ShippedExampleGivesTrimDeflectionsAndLabelledEigenvalues) {
   // 1F damping near the rigid-blade -gamma/16 = -0.3125 (the elastic blade at 0.2 rad: within 15 %)
   EXPECT_NEAR(ev[0]["real_per_rev"].get<double>(), -0.3125, 0.15 * 0.3125);
   EXPECT_NEAR(ev[1]["imag_per_rev"].get<double>(), 1.5, 0.1);
-  EXPECT_TRUE(j["stable"].get<bool>());
+  // the verdict is the sign of the largest real part; the second lag mode (no structural damping,
+  // next to no aerodynamic damping) is neutral, +6e-5 /rev at 8 elements as at 32
+  double largest = -1e300;
+  for (const auto& e : ev) largest = std::max(largest, e["real_per_rev"].get<double>());
+  EXPECT_EQ(j["stable"].get<bool>(), largest < 0.0);
+  EXPECT_EQ(ev[5]["label"], "2L");
+  EXPECT_LT(std::abs(ev[5]["real_per_rev"].get<double>()), 1e-3);
 
   const Output f = rota("hover " + example + " -o '" + (dir_ / "out").string() + "'");
   ASSERT_EQ(f.code, 0) << f.err;

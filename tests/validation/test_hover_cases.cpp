@@ -211,7 +211,8 @@ TEST(HoverCases, V3AxialModeMattersForTheEigenvaluesNotTheEquilibrium) {
     const auto& tn = n.equilibrium.equilibrium.tip;
     EXPECT_NEAR(tu.u3, tn.u3, 1e-12 * std::max(1.0, std::abs(tu.u3)));
     EXPECT_NEAR(tu.twist, tn.twist, 1e-12);
-    auto flap = [](const analysis::HoverAnalysis& a) { return select(a, window(0.9, 1.3, true)).at(0).s; };
+    // 1F between 0.85 and 1.3 /rev (0.896 /rev at 0.4 rad without the axial mode, converged in the mesh)
+    auto flap = [](const analysis::HoverAnalysis& a) { return select(a, window(0.85, 1.3, true)).at(0).s; };
     auto tors = [](const analysis::HoverAnalysis& a) { return select(a, window(4.0, 6.0, true)).at(0).s; };
     // axial mode used: the full solution within 2e-3 per rev (model: < 5e-4)
     EXPECT_LT(std::abs(flap(u) - flap(f)), 2e-3) << th;

@@ -142,7 +142,8 @@ TEST(BeamInvariance, ZeroSweepTipEqualsStraightBlade) {
 }
 
 // One long tip element and a refined tip converge to the same frequencies: at 30 deg sweep the
-// 1-, 2-, 4- and 8-element tips differ from the 16-element tip by decreasing amounts, and the
+// 1-, 2-, 4- and 8-element tips differ from the 16-element tip by decreasing amounts (down to the
+// equilibrium's accuracy), and the
 // single tip element of the report is within 1 % for the first six modes.
 TEST(BeamInvariance, RefinedSweptTipConverges) {
   auto freqs = [](int tip_elements) {
@@ -159,7 +160,9 @@ TEST(BeamInvariance, RefinedSweptTipConverges) {
     const auto f = freqs(n);
     double worst = 0.0;
     for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(f[i] / ref[i] - 1));
-    EXPECT_LT(worst, n == 1 ? 1e-2 : previous) << n << " tip elements";
+    // decreasing until the differences reach ~1e-7, the accuracy of the equilibrium the modes are
+    // taken about (its residual is converged to 1e-9 of the load)
+    EXPECT_LT(worst, n == 1 ? 1e-2 : std::max(previous, 1e-6)) << n << " tip elements";
     previous = worst;
   }
 }
@@ -183,13 +186,13 @@ TEST(BeamInvariance, RigidRotationProducesNoElasticForce) {
     const int b = end == 0 ? 0 : int(kNodeDofs) + int(kMidDofs);
     const Eigen::Vector3d X(end * l, 0, 0), u = Q * X - X;
     q(b + kU) = u.x();
+    q(b + kUx) = Q(0, 0) - 1.0;
     q(b + kV) = u.y();
     q(b + kW) = u.z();
     q(b + kVx) = Q(1, 0) / 1.0;  // dv/dx = (Q e1)_y per unit undeformed length
     q(b + kWx) = Q(2, 0);
     q(b + kPhi) = phi;
   }
-  q(int(kNodeDofs) + int(kMidU)) = 0.5 * (Q(0, 0) - 1) * l;
   q(int(kNodeDofs) + int(kMidPhi)) = phi;
   const ElementVector r = el.residual(q, ElementVector::Zero(), ElementVector::Zero(), {0, 0, 0}, 0.0);
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9 * 1e6 * l);  // relative to EA x unit strain

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rota/aero/inflow.hpp"
+#include "rota/analysis/axial_correction.hpp"
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/beam/blade_mesh.hpp"
 #include "rota/core/error.hpp"
@@ -140,6 +141,10 @@ double rigid_blade_collective_deg(const beam::StructuralCase& c, double target, 
 
 namespace {
 
+// Axial corrections of a trial state: at most this many, none when the axial equations do not
+// dominate its residual (the common case: a step that changes the deflections little).
+constexpr int kAxialSweeps = 6;
+
 HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& options) {
   HoverResult out;
   const beam::BladeModel undeformed(c);
@@ -190,6 +195,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   // thrust and momentum equations are exact at every step, so the iteration converges to the
   // same equilibrium; a step then costs one residual instead of a tangent and five residuals.
   Jacobian J;
+  AxialCorrection axial(model);  // trial states corrected on the axial dofs, as in the static solve
   bool have_jacobian = false, fresh = false;  // fresh: J is the Jacobian at the current state
   double merit_before = std::numeric_limits<double>::infinity();
   // backtracking on a merit that weighs the residual by the load scale and C_T by 1e-3
@@ -217,6 +223,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
     if (!have_jacobian || m0 > 1e-2 * merit_before) {
       J = jacobian(c, model, q, lam, theta, u, sigma);
       J.factored = lu.compute(J.K);
+      axial.factor(J.K);
       have_jacobian = fresh = true;
     }
     merit_before = m0;
@@ -228,7 +235,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
     const Eigen::VectorXd dx = bordered_solve(lu, J.factored, J.K, J.B, J.G, J.D, rhs);
     double step = 1.0;
     for (int ls = 0; ls < 12; ++ls, step *= 0.5) {
-      const Eigen::VectorXd qt = q + step * dx.head(n);
+      Eigen::VectorXd qt = q + step * dx.head(n);
       const double lt = u.inflow ? lam + step * dx(n) : lam;
       const double tt = u.collective ? theta + step * dx(n + m - 1) : theta;
       // a new collective moves the frames (a new model); a new inflow only resets the air
@@ -236,6 +243,11 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
       if (tt != theta) rebuilt.emplace(model_at(c, tt, lt));
       beam::BladeModel& mt = rebuilt ? *rebuilt : with_inflow(model, lt);
       Equations et = evaluate(mt, qt);
+      if (!axial.empty() && et.R.allFinite()) {
+        Eigen::VectorXd qc = qt;
+        axial.correct(mt, qc, et.R, (1.0 - step) * axial.axial_part(e.R), 0, kAxialSweeps);
+        if (qc != qt) qt = qc, et.ct = thrust_coefficient_per_force(mt) * mt.airload_force(qt).z();
+      }
       const double mt_ = merit(et.R.norm(), g_inflow(lt, et.ct), g_thrust(et.ct));
       const bool descent = mt_ < m0;
       if (!descent && !fresh) {  // a stale Jacobian: rebuild it here and take the step again

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rota/analysis/axial_correction.hpp"
 #include "rota/analysis/banded_solver.hpp"
 #include "rota/core/error.hpp"
 
@@ -12,73 +13,30 @@ namespace {
 
 struct StepOutcome {
   bool converged = false;
+  bool too_far = false;  // the exact Newton step had to be cut below kCutBelow: split the load instead
   int iterations = 0;
 };
 
-// The axial dofs. With the exact kinematics a flap or lag deflection w needs the axial
-// foreshortening u' = -w'^2/2 to keep the (stiff) axial strain small; a Newton step taken at w' = 0
-// does not contain it, so its trial states carry spurious axial strains whose residual grows as
-// EA w'^2. Each trial state is therefore corrected on the axial dofs alone (block Gauss-Seidel
-// with the axial block of the tangent), which costs only residuals.
-struct AxialBlock {
-  std::vector<int> dofs;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt;
-  bool ok = false;
-
-  // The axial dofs, and the bending dofs of a swept tip: the straight part's foreshortening
-  // moves the tip along the blade axis, which in the tip's frame is partly lag (and flap, with
-  // anhedral), so the tip must be free to follow.
-  AxialBlock(const beam::BladeModel& model) {
-    const auto& field = model.dof_fields();
-    const auto& tip = model.dof_map().in_tip;
-    for (int i = 0; i < model.dofs(); ++i)
-      if (field[i] == beam::DofField::axial ||
-          (tip[i] && (field[i] == beam::DofField::lag || field[i] == beam::DofField::flap)))
-        dofs.push_back(i);
-  }
-  void factor(const Eigen::MatrixXd& K) {
-    if (dofs.empty()) return;
-    Eigen::MatrixXd Ka(dofs.size(), dofs.size());
-    for (size_t a = 0; a < dofs.size(); ++a)
-      for (size_t b = 0; b < dofs.size(); ++b) Ka(a, b) = K(dofs[a], dofs[b]);
-    ldlt.compute(Ka);
-    ok = ldlt.info() == Eigen::Success;
-  }
-  // A few axial-only corrections of q toward the axial residual `target` that the linearized
-  // step predicts ((1 - step) R_axial at the start of the step: so a short step is left almost
-  // untouched and stays a descent direction); returns the residual at the corrected q.
-  Eigen::VectorXd correct(const beam::BladeModel& model, Eigen::VectorXd& q, int sweeps,
-                          const Eigen::VectorXd& target) const {
-    Eigen::VectorXd R = model.static_residual(q);
-    if (!ok) return R;
-    for (int k = 0; k < sweeps; ++k) {
-      Eigen::VectorXd Ra(dofs.size());
-      for (size_t a = 0; a < dofs.size(); ++a) Ra(a) = R(dofs[a]) - target(a);
-      const Eigen::VectorXd d = ldlt.solve(-Ra);
-      if (!d.allFinite()) break;
-      for (size_t a = 0; a < dofs.size(); ++a) q(dofs[a]) += d(a);
-      R = model.static_residual(q);
-    }
-    return R;
-  }
-  Eigen::VectorXd axial_part(const Eigen::VectorXd& R) const {
-    Eigen::VectorXd Ra(dofs.size());
-    for (size_t a = 0; a < dofs.size(); ++a) Ra(a) = R(dofs[a]);
-    return Ra;
-  }
-};
+// A load increment whose exact Newton step must be shortened below this fraction to lower |R| is
+// too large for the linearization (a large rotation taken as a change of the slopes v', w', which
+// cannot exceed 1): halving the increment costs a few iterations, damping costs dozens.
+constexpr double kCutBelow = 0.25;
+// Axial corrections of a trial state: at most this many, stopped once the axial equations no
+// longer dominate the residual (each costs one residual, far less than a tangent).
+constexpr int kAxialSweeps = 6;
 
 // Newton from q at the model's current load factor, with a backtracking line search on |R|.
 // `start_R`, `start_K`: the residual and the tangent at the starting q when already known (the
 // first load step starts where the force scale was measured); R: the residual at the final q.
 StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double force_scale,
                    const StaticOptions& o, std::vector<double>& history, BandedLU& lu,
-                   const Eigen::VectorXd* start_R, const Eigen::MatrixXd* start_K, Eigen::VectorXd& R) {
+                   const Eigen::VectorXd* start_R, const Eigen::MatrixXd* start_K, Eigen::VectorXd& R,
+                   bool may_split) {
   StepOutcome out;
   R = start_R ? *start_R : model.static_residual(q);
   double norm = R.norm();
 
-  AxialBlock axial(model);
+  AxialCorrection axial(model);
   bool rebuild = true;      // factor the tangent at the current q before the next step
   double previous = norm;   // |R| before the last step
   for (int it = 0; it < o.max_iterations; ++it) {
@@ -111,7 +69,8 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     bool accepted = false;
     for (int ls = 0; ls < 8; ++ls, step *= 0.5) {
       Eigen::VectorXd trial = q + step * dq;
-      const Eigen::VectorXd Rt = axial.correct(model, trial, 1, (1.0 - step) * axial.axial_part(R));
+      Eigen::VectorXd Rt = model.static_residual(trial);
+      axial.correct(model, trial, Rt, (1.0 - step) * axial.axial_part(R), 1, kAxialSweeps);
       const double nt = Rt.norm();
       if (std::isfinite(nt) && nt < (1.0 - 1e-4 * step) * norm) {
         q = trial;
@@ -123,6 +82,10 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     }
     ++out.iterations;
     history.push_back(norm);
+    if (exact && accepted && step < kCutBelow && may_split) {
+      out.too_far = true;
+      return out;
+    }
     if (!accepted) {
       if (exact) return out;  // even the exact tangent gives no descent
       rebuild = true;
@@ -156,8 +119,9 @@ StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOpt
     model.set_load_factor(target);
     Eigen::VectorXd trial = q;
     const bool first = from_zero && done == 0.0 && target == 1.0;  // from q = 0 at the full load: R0, K0 hold
+    const bool may_split = (from_zero || done > 0.0) && 0.5 * step >= 1.0 / o.max_load_steps;
     const StepOutcome s = newton(model, trial, force_scale, o, res.residual_history, lu, first ? &R0 : nullptr,
-                                 first ? &K0 : nullptr, R);
+                                 first ? &K0 : nullptr, R, may_split);
     res.iterations += s.iterations;
     if (s.converged) {
       q = trial;

@@ -188,7 +188,10 @@ Locals<T> point_forces(const Locals<T>& k, const Locals<T>& kd, const Locals<T>&
 }
 
 // Work-conjugate forces of a dead force F and a dead moment Mo (element components) applied at
-// the elastic axis of a point: -(F . dR0/dk + Mo . dtheta/dk), dtheta the virtual rotation.
+// the elastic axis of a point: -(F . dR0/dk + Mo . dtheta/dk), dtheta the virtual rotation of
+// the section: that of the tangent triad plus the shear rotation gamma_zeta e'_eta -
+// gamma_eta e'_zeta (b1, b2 of section_basis), so that a moment on a shear-flexible section
+// bends it without shearing it.
 template <typename T>
 Locals<T> point_load_forces(const Locals<T>& k, const PointData& p, const Vec3<double>& F,
                             const Vec3<double>& Mo) {
@@ -209,6 +212,10 @@ Locals<T> point_load_forces(const Locals<T>& k, const PointData& p, const Vec3<d
       r[0] += 0.5 * (ej[1] * dj[2] - ej[2] * dj[1]);
       r[1] += 0.5 * (ej[2] * dj[0] - ej[0] * dj[2]);
       r[2] += 0.5 * (ej[0] * dj[1] - ej[1] * dj[0]);
+    }
+    for (int c = 0; c < 3; ++c) {
+      if (i == kLgz) r[c] += e[1][c].v;
+      if (i == kLge) r[c] -= e[2][c].v;
     }
     f[i] -= Mo[0] * r[0] + Mo[1] * r[1] + Mo[2] * r[2];
   }

@@ -3,13 +3,12 @@
 namespace rota::beam {
 namespace {
 
-// value, first and second x-derivative of the quadratic field with dofs (node 0, mid, node 1)
+// value and x-derivative of the quadratic field with dofs (node 0, mid, node 1)
 void quadratic(ShapeMatrix& N, int row, int dof0, int dofm, int dof1, double xi, double l) {
   const double L0 = (1 - xi) * (1 - 2 * xi), Lm = 4 * xi * (1 - xi), L1 = xi * (2 * xi - 1);
   const double d0 = 4 * xi - 3, dm = 4 - 8 * xi, d1 = 4 * xi - 1;
   N(row, dof0) = L0, N(row, dofm) = Lm, N(row, dof1) = L1;
   N(row + 1, dof0) = d0 / l, N(row + 1, dofm) = dm / l, N(row + 1, dof1) = d1 / l;
-  if (row == kLu) N(row + 2, dof0) = 4 / (l * l), N(row + 2, dofm) = -8 / (l * l), N(row + 2, dof1) = 4 / (l * l);
 }
 
 // value, slope and curvature of the Hermite field with dofs (f0, f0', f1, f1')
@@ -33,7 +32,7 @@ void hermite(ShapeMatrix& N, int row, int f0, int s0, int f1, int s1, double xi,
 
 ShapeMatrix shape_matrix(double xi, double l) {
   ShapeMatrix N = ShapeMatrix::Zero();
-  quadratic(N, kLu, end_dof(0, kU), mid_dof(kMidU), end_dof(1, kU), xi, l);
+  hermite(N, kLu, end_dof(0, kU), end_dof(0, kUx), end_dof(1, kU), end_dof(1, kUx), xi, l);
   hermite(N, kLv, end_dof(0, kV), end_dof(0, kVx), end_dof(1, kV), end_dof(1, kVx), xi, l);
   hermite(N, kLw, end_dof(0, kW), end_dof(0, kWx), end_dof(1, kW), end_dof(1, kWx), xi, l);
   quadratic(N, kLp, end_dof(0, kPhi), mid_dof(kMidPhi), end_dof(1, kPhi), xi, l);

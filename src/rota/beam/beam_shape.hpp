@@ -1,6 +1,6 @@
 #pragma once
-// Interpolation inside one beam element (MODEL.md 7.1): Hermite cubics for lag v and flap w,
-// quadratic Lagrange (end nodes + mid node) for axial u, twist phi, the two shears and warping.
+// Interpolation inside one beam element: Hermite cubics for axial u, lag v and flap w,
+// quadratic Lagrange (end nodes + mid node) for twist phi, the two shears and warping.
 #include <Eigen/Dense>
 
 #include "rota/beam/beam_kinematics.hpp"

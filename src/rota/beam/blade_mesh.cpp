@@ -13,7 +13,7 @@ constexpr int kGaussPoints = 4;  // cubic x cubic mass terms exact; nonlinear te
 
 DofField node_field(int d) {
   switch (d) {
-    case kU: return DofField::axial;
+    case kU: case kUx: return DofField::axial;
     case kV: case kVx: return DofField::lag;
     case kW: case kWx: return DofField::flap;
     case kPhi: return DofField::torsion;
@@ -23,7 +23,6 @@ DofField node_field(int d) {
 }
 DofField mid_field(int d) {
   switch (d) {
-    case kMidU: return DofField::axial;
     case kMidPhi: return DofField::torsion;
     case kMidGe: case kMidGz: return DofField::shear;
     default: return DofField::warping;

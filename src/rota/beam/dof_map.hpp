@@ -11,11 +11,13 @@
 namespace rota::beam {
 
 // Degrees of freedom of an end node, in the element frame (u axial, v lag, w flap, phi twist):
-// [u, v, v', w, w', phi, gamma_eta, gamma_zeta, alpha]; element-internal (mid) node:
-// [u, phi, gamma_eta, gamma_zeta, alpha].
-enum NodeDof { kU = 0, kV, kVx, kW, kWx, kPhi, kGe, kGz, kAlpha, kNodeDofs };
-enum MidDof { kMidU = 0, kMidPhi, kMidGe, kMidGz, kMidAlpha, kMidDofs };
-constexpr int kElementDofs = 2 * int(kNodeDofs) + int(kMidDofs);  // 23
+// [u, u', v, v', w, w', phi, gamma_eta, gamma_zeta, alpha]; element-internal (mid) node:
+// [phi, gamma_eta, gamma_zeta, alpha]. The axial slope u' is a nodal dof (u is a Hermite cubic
+// like v and w) so that the tangent (1 + u', v', w'), and with it the section rotation, is
+// continuous between elements (docs/theory-beam.md, "Axial interpolation").
+enum NodeDof { kU = 0, kUx, kV, kVx, kW, kWx, kPhi, kGe, kGz, kAlpha, kNodeDofs };
+enum MidDof { kMidPhi = 0, kMidGe, kMidGz, kMidAlpha, kMidDofs };
+constexpr int kElementDofs = 2 * int(kNodeDofs) + int(kMidDofs);  // 24
 
 enum class DofField { axial, lag, flap, torsion, shear, warping };
 

@@ -17,12 +17,13 @@ struct JunctionGeometry {
   double beta_tip = 0.0;          // pretwist of the tip at its root
 };
 
-// in: junction node dofs [u, v, v', w, w', phi, g_eta, g_zeta, alpha] (blade frame);
-// out: the same quantities for the tip element's inboard node (tip frame). The nodal slopes
-// are taken as tangent ratios (the axial strain at the joint is neglected against unity).
+// in: junction node dofs [u, u', v, v', w, w', phi, g_eta, g_zeta, alpha] (blade frame);
+// out: the same quantities for the tip element's inboard node (tip frame). The tangent
+// (1 + u', v', w') keeps its length (the axial strain is continuous through the joint) and
+// turns with the section, so the tip's slopes are exact at any rotation.
 template <typename T>
 std::array<T, kNodeDofs> junction_map(const std::array<T, kNodeDofs>& in, const JunctionGeometry& g) {
-  using std::atan2;
+  using std::atan2, std::sqrt;
   const Mat3<double>& Teb = g.tip_from_blade;
   std::array<T, kNodeDofs> out;
   const Vec3<T> ug{in[kU], in[kV], in[kW]};
@@ -30,13 +31,19 @@ std::array<T, kNodeDofs> junction_map(const std::array<T, kNodeDofs>& in, const 
   out[kU] = ul[0], out[kV] = ul[1], out[kW] = ul[2];
 
   // finite rotation of the junction section, blade components: Q = T_de^T T_ce(beta_G)
-  const Mat3<T> Tde = deformed_triad(T(0.0), in[kVx], in[kWx], in[kPhi], g.beta_straight);
+  const Mat3<T> Tde = deformed_triad(in[kUx], in[kVx], in[kWx], in[kPhi], g.beta_straight);
   const Mat3<T> Q = mul(transpose(Tde), to_scalar<T>(pretwist_rotation(g.beta_straight)));
   // tip deformed triad in tip components: T_ce(beta_L) T_eb Q^T T_eb^T
   const Mat3<double> CL = mul(pretwist_rotation(g.beta_tip), Teb);
   const Mat3<T> TdeL = mul(mul(to_scalar<T>(CL), transpose(Q)), to_scalar<T>(transpose(Teb)));
-  out[kVx] = TdeL[0][1] / TdeL[0][0];
-  out[kWx] = TdeL[0][2] / TdeL[0][0];
+  // the tip's tangent |a| e'_x: |a| - 1 and e'_x1 - 1 without cancellation (EA multiplies u')
+  const Vec3<T> a = tangent_curvilinear(in[kUx], in[kVx], in[kWx], 0.0);
+  const T L = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const T Lm1 = (in[kUx] * (2.0 + in[kUx]) + a[1] * a[1] + a[2] * a[2]) / (L + 1.0);
+  const T e1m1 = -(TdeL[0][1] * TdeL[0][1] + TdeL[0][2] * TdeL[0][2]) / (1.0 + TdeL[0][0]);
+  out[kUx] = Lm1 * TdeL[0][0] + e1m1;
+  out[kVx] = L * TdeL[0][1];
+  out[kWx] = L * TdeL[0][2];
   const Mat3<T> Tdc = mul(TdeL, to_scalar<T>(transpose(pretwist_rotation(g.beta_tip))));
   out[kPhi] = atan2(Tdc[1][2], Tdc[2][2]);
 

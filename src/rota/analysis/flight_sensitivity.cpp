@@ -127,7 +127,8 @@ Eigen::VectorXd response_on(const rotor::ModalBasis& to, const ForwardFlightResu
 
 // The finite-difference methods: re-solves of the neighbouring designs warm-started from the
 // baseline's solution, on its basis or on their own.
-FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& base, const SensitivityOptions& o) {
+FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& base, const SensitivityOptions& o,
+                               Convergence& convergence) {
   ForwardFlightOptions fo = o.flight;
   fo.harmonics = base.harmonics, fo.azimuths = base.azimuths;
   fo.tolerance = o.resolve_tolerance;
@@ -136,8 +137,10 @@ FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& 
   const int nb = d.structure.rotor.blades;
   const HarmonicBalance hb(base.blade->modes(), base.harmonics, base.azimuths, nb);
   if (o.method == SensitivityMethod::fixed_basis_fd) {
-    return flight_outputs(solve_forward_flight_from(blade_on_basis(d, base), d.flight, fo, hb.stacked(base.response),
-                                                    base.controls, base.rigid_start));
+    const ForwardFlightResult r = solve_forward_flight_from(blade_on_basis(d, base), d.flight, fo,
+                                                            hb.stacked(base.response), base.controls, base.rigid_start);
+    convergence = r.convergence;
+    return flight_outputs(r);
   }
   // rebuilt: the reference and the modes of the design itself, as solve_forward_flight builds them
   if (!d.structure.aero.enabled) throw ConvergenceError("forward flight needs the blade's aerodynamics (an `aero` block)");
@@ -145,8 +148,10 @@ FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& 
   const auto blade = reference_blade(d.structure, ref, o.flight.basis);
   if (blade->modes() != base.blade->modes())
     throw ConvergenceError("sensitivities: the rebuilt basis has another number of coordinates");
-  return flight_outputs(
-      solve_forward_flight_from(blade, d.flight, fo, response_on(blade->basis(), base, hb), base.controls, ref.rigid_start));
+  const ForwardFlightResult r =
+      solve_forward_flight_from(blade, d.flight, fo, response_on(blade->basis(), base, hb), base.controls, ref.rigid_start);
+  convergence = r.convergence;
+  return flight_outputs(r);
 }
 
 }  // namespace
@@ -222,6 +227,7 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
   FlightSensitivity out;
   out.method = o.method;
   out.baseline = flight_outputs(base);
+  out.convergence = base.convergence;
   std::unique_ptr<DirectSensitivity> direct;
   if (o.method == SensitivityMethod::direct || o.method == SensitivityMethod::direct_fixed_basis)
     direct = std::make_unique<DirectSensitivity>(base, o.method == SensitivityMethod::direct, o.flight.basis);
@@ -235,8 +241,10 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
       ps.derivative = direct->derivative(p, ps.step);
     } else {
       ps.step = o.resolve_step_factor * difference_step(p);
-      const Eigen::VectorXd fp = resolved_outputs(p.at(p.value + ps.step), base, o).vector();
-      const Eigen::VectorXd fm = resolved_outputs(p.at(p.value - ps.step), base, o).vector();
+      Convergence cp, cm;
+      const Eigen::VectorXd fp = resolved_outputs(p.at(p.value + ps.step), base, o, cp).vector();
+      const Eigen::VectorXd fm = resolved_outputs(p.at(p.value - ps.step), base, o, cm).vector();
+      ps.convergence = cp.residual / std::max(cp.tolerance, 1e-300) >= cm.residual / std::max(cm.tolerance, 1e-300) ? cp : cm;
       ps.derivative = FlightOutputs::from_vector((fp - fm) / (2 * ps.step));
     }
     ps.seconds = seconds_since(t1);

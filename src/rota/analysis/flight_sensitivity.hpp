@@ -18,6 +18,7 @@
 // designs, warm-started from the baseline, on the fixed basis (the direct method's exact
 // counterpart) or on a rebuilt one (the optimizer's functions): for checking.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,11 +90,14 @@ struct ParameterSensitivity {
   double value = 0.0, step = 0.0;
   FlightOutputs derivative;  // d output / d parameter, per unit of the parameter
   double seconds = 0.0;      // wall time of this parameter
+  // finite-difference methods: the re-solve of the two that is further from its tolerance
+  std::optional<Convergence> convergence;
 };
 
 struct FlightSensitivity {
   SensitivityMethod method = SensitivityMethod::direct;
   FlightOutputs baseline;
+  Convergence convergence;  // the baseline solution's
   std::vector<ParameterSensitivity> parameters;
   double setup_seconds = 0.0;  // direct: the Jacobian and its factors
   double seconds = 0.0;        // all of it

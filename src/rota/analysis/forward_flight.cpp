@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/analysis/hover_equilibrium.hpp"
 #include "rota/analysis/rigid_trim.hpp"
 #include "rota/analysis/trim_equations.hpp"
@@ -156,6 +157,24 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   auto merit = [&](const State& st) {
     return std::pow(st.hb.residual.norm() / forcing, 2) + std::pow(st.trim.norm() / 1e-3, 2);
   };
+  // The round-off floor of f (relative to the forcing): the terms that cancel in it are the
+  // reference state's (the centrifugal, applied and aerodynamic loads at rest against the elastic
+  // forces, bounded by |R(0)| + |K||q_ref|, projected on |Phi| and over Omega^2, as f is), the
+  // response's (|df/dY||Y| at the last Jacobian) and the forcing itself. The trim equations'
+  // floor: the size of the hub coefficients, the flapping and the controls entering them.
+  const double reference_terms = modal_reference_terms(blade);
+  double response_terms = 0.0;
+  ConvergenceTest test;
+  bool stalled = false;  // the last step, with a fresh Jacobian, did not lower the merit
+  auto parts = [&](const State& st, double rb, double rt) {
+    std::vector<ResidualPart> p{{rb, roundoff_floor(reference_terms + response_terms + forcing) / forcing, o.tolerance}};
+    if (nt) {
+      const double terms = st.in.hub_coefficients.cwiseAbs().maxCoeff() + std::abs(st.in.flap_1c) +
+                           std::abs(st.in.flap_1s) + eq.trim_vector(u).cwiseAbs().maxCoeff();
+      p.push_back({rt, roundoff_floor(terms), o.tolerance});
+    }
+    return p;
+  };
   // The Jacobian and its factors are kept from one iteration to the next while the iteration
   // converges (a modified Newton step, its inverse updated by Broyden's rule): as long as the last
   // step reduced the merit's square root by kReuse or more. A step with a kept Jacobian that does
@@ -191,18 +210,22 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
     // Converged. After a step with a kept Jacobian (linear convergence: the residual lands just
     // under the tolerance, where a fresh Newton step lands far below it) one more such step
     // polishes the solution to the accuracy of Newton's method, when it lowers the merit.
-    const bool met = rb <= o.tolerance && rt <= o.tolerance;
+    // At the round-off floor (above the tolerance) and stalled, it is converged as it is.
+    const bool accepted = test.check(parts(s, rb, rt), it, stalled || it >= o.max_iterations);
+    const bool met = accepted && test.result().accepted_by == Convergence::AcceptedBy::tolerance;
     const bool deep = rb <= 1e-2 * o.tolerance && rt <= 1e-2 * o.tolerance;
-    if (met && (!kept_last || polished || deep || it >= o.max_iterations)) {
+    if ((met && (!kept_last || polished || deep || it >= o.max_iterations)) || (accepted && !met)) {
       out.iterations = it;
       break;
     }
     polished = met;  // this step is the polish step
     if (it >= o.max_iterations)
       throw ConvergenceError(fmt::format(
-          "forward flight at mu = {:.3f}: no coupled trim after {} Newton iterations (|f| {:.2e}, |trim| {:.2e}); "
-          "try more harmonics or modes, a lower advance ratio, or check that the trim targets can be reached",
-          mu, it, rb, rt));
+          "forward flight at mu = {:.3f}: no coupled trim after {} Newton iterations (|f| {:.2e}, |trim| {:.2e}; {}); "
+          "try more harmonics or modes, a lower advance ratio, more iterations, or check that the trim targets "
+          "can be reached",
+          mu, it, rb, rt, test.summary()));
+    stalled = false;
     const double m0 = merit(s);
     bool stop = false;
     for (bool fresh = !have_jacobian || contraction > kReuse;; fresh = true) {
@@ -213,6 +236,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       if (fresh) {
         const Eigen::MatrixXd J = eq.jacobian(Y, u, s);
         lu.compute(J);
+        response_terms = (s.hb.d_residual.cwiseAbs() * Y.cwiseAbs()).maxCoeff();
         updates.clear();
         // The axial coordinates' correction: the Newton step is linear, but the foreshortening
         // of a flap change is quadratic and stiff (EA), so after each step the axial equations
@@ -256,6 +280,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
         if (!fresh && !(ok && merit(st) < m0)) break;  // a kept Jacobian: recompute it instead
         if ((ok && merit(st) < m0) || (ok && ls >= 6)) {
           contraction = std::sqrt(merit(st) / m0);
+          stalled = fresh && !(merit(st) < m0);
           {  // the secant of this step: x = (Y, trim variables), F = (f, trim equations)
             Eigen::VectorXd sx(N + nt), dF(N + nt);
             sx << Yt - Y, trim_vector(ut) - trim_vector(u);
@@ -286,6 +311,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       break;
     }
   }
+  out.convergence = test.result();
   out.last = s.hb;
   out.flap_1c = s.in.flap_1c;
   out.flap_1s = s.in.flap_1s;
@@ -372,6 +398,7 @@ namespace {
 
 void record_solution(ForwardFlightResult& out, const CoupledSolution& sol) {
   out.iterations = sol.iterations;
+  out.convergence = sol.convergence;
   out.residual_history = sol.residual_history;
   out.trim_residual_history = sol.trim_residual_history;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/analysis/harmonic_balance.hpp"
 #include "rota/analysis/rigid_trim.hpp"
 #include "rota/analysis/rotor_parameters.hpp"
@@ -50,6 +51,7 @@ struct ForwardFlightResult {
   int iterations = 0, continuation_steps = 0, harmonics = 0, azimuths = 0;
   std::vector<double> residual_history;      // max |f| / forcing after each iteration
   std::vector<double> trim_residual_history; // max |trim equations|
+  Convergence convergence;                   // of the last coupled solution (max |f| / forcing or |trim|)
 };
 
 // The vibration objective of MODEL.md 10.4 in its default form: the N_b/rev hub shears and
@@ -141,6 +143,7 @@ struct CoupledSolution {
   std::vector<double> residual_history, trim_residual_history;
   HarmonicBalanceEvaluation last;
   double flap_1c = 0.0, flap_1s = 0.0;
+  Convergence convergence;
 };
 CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondition& fc, const HarmonicBalance& hb,
                               Eigen::VectorXd& Y, rotor::Controls& u, const ForwardFlightOptions& o);

@@ -15,6 +15,14 @@ std::atomic<int> g_flight_threads{1};
 void set_flight_threads(int threads) { g_flight_threads = std::max(1, threads); }
 int flight_threads() { return g_flight_threads; }
 
+double modal_reference_terms(const rotor::ModalBlade& blade) {
+  const beam::BladeModel& m = blade.model();
+  const Eigen::VectorXd& q_ref = blade.basis().q_ref;
+  const Eigen::VectorXd t =
+      m.static_residual(Eigen::VectorXd::Zero(m.dofs())).cwiseAbs() + m.stiffness(q_ref).cwiseAbs() * q_ref.cwiseAbs();
+  return (blade.basis().shapes.cwiseAbs().transpose() * t).maxCoeff() / (blade.omega() * blade.omega());
+}
+
 int default_azimuths(int harmonics, int blades) {
   const int need = std::max(24, 4 * harmonics + 4);
   return blades * ((need + blades - 1) / blades);

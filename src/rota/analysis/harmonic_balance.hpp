@@ -43,6 +43,11 @@ class HarmonicBalance {
   Eigen::MatrixXd E_, E1_, E2_;  // n x (2 N_h + 1): basis functions and their psi-derivatives
 };
 
+// The size of the terms that cancel in the modal equations f = Phi^T R / Omega^2 at the blade's
+// reference state: the loads at rest on the undeformed blade and the elastic forces there,
+// bounded by |R(0)| + |K(q_ref)||q_ref|, projected on |Phi|, largest coordinate (for round-off floors).
+double modal_reference_terms(const rotor::ModalBlade& blade);
+
 // The default number of azimuths: a multiple of the blade count, at least 4 N_h + 4 and 24.
 int default_azimuths(int harmonics, int blades);
 

@@ -7,6 +7,7 @@
 
 #include "rota/aero/inflow.hpp"
 #include "rota/analysis/banded_solver.hpp"
+#include "rota/analysis/convergence.hpp"
 #include "rota/beam/blade_mesh.hpp"
 #include "rota/core/error.hpp"
 
@@ -199,24 +200,38 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   auto g_inflow = [&](double l, double ct) { return u.inflow ? 2.0 * l * std::abs(l) - ct : 0.0; };
   auto g_thrust = [&](double ct) { return u.collective ? ct / sigma - *o.ct_over_sigma : 0.0; };
   Equations e = evaluate(model, q);
+  // Round-off floors: the blade's as in the static equilibrium (the loads, and the elastic forces
+  // bounded by |K||q| at the last Jacobian), the momentum equation's and the thrust equation's
+  // from the sizes of their two terms.
+  ConvergenceTest test;
+  double elastic_terms = 0.0;
+  bool stalled = false;  // the last step, with a fresh Jacobian, found no descent
   for (int it = 0;; ++it) {
     const double g_lam = g_inflow(lam, e.ct), g_th = g_thrust(e.ct);
     const double rnorm = e.R.norm();
     history.push_back(rnorm);
-    if (rnorm <= o.tolerance * force_scale && std::abs(g_lam) <= 1e-12 && std::abs(g_th) <= 1e-11) {
+    std::vector<ResidualPart> parts{{rnorm / force_scale, roundoff_floor(force_scale + elastic_terms) / force_scale,
+                                     o.tolerance}};
+    if (u.inflow) parts.push_back({std::abs(g_lam), roundoff_floor(2.0 * lam * lam + std::abs(e.ct)), 1e-12});
+    if (u.collective)
+      parts.push_back({std::abs(g_th), roundoff_floor(std::abs(e.ct) / sigma + *o.ct_over_sigma), 1e-11});
+    if (test.check(parts, it, stalled || it >= o.max_iterations)) {
       out.coupled_iterations = it;
       out.thrust_coefficient = e.ct;
       break;
     }
     if (it >= o.max_iterations || !std::isfinite(rnorm))
       throw ConvergenceError(fmt::format(
-          "hover: no aeroelastic equilibrium after {} coupled Newton iterations (|R| = {:.3e} of {:.3e}, "
-          "momentum-inflow error {:.3e}, thrust error {:.3e}); try a smaller collective or thrust",
-          it, rnorm, force_scale, g_lam, g_th));
+          "hover: no aeroelastic equilibrium after {} coupled Newton iterations (|R| / load scale {:.3e}, "
+          "momentum-inflow error {:.3e}, thrust error {:.3e}; {}); try a smaller collective or thrust, "
+          "or more iterations",
+          it, rnorm / force_scale, g_lam, g_th, test.summary()));
+    stalled = false;
     const double m0 = merit(rnorm, g_lam, g_th);
     if (!have_jacobian || m0 > 1e-2 * merit_before) {
       J = jacobian(c, model, q, lam, theta, u, sigma);
       J.factored = lu.compute(J.K);
+      elastic_terms = (J.K.cwiseAbs() * q.cwiseAbs()).norm();
       have_jacobian = fresh = true;
     }
     merit_before = m0;
@@ -248,6 +263,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
             "hover: the coupled Newton step gives no finite residual (|R| = {:.3e} of {:.3e} before it); "
             "try a smaller collective or thrust", rnorm, force_scale));
       if (descent || ls == 11) {
+        stalled = !descent;
         q = qt, lam = lt, theta = tt;
         if (rebuilt) model = std::move(*rebuilt);
         e = std::move(et);  // the next step's residual
@@ -265,6 +281,9 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   out.equilibrium.load_steps = first.load_steps;
   out.equilibrium.residual_norm = model.static_residual(q).norm();
   out.equilibrium.residual_history = history;
+  out.equilibrium.convergence = test.result();
+  out.equilibrium.convergence.iterations = out.equilibrium.iterations;
+  out.convergence = test.result();
   out.collective_deg = theta;
   out.inflow = lam;
   out.rotor = rotor_parameters(model);

@@ -47,6 +47,7 @@ struct HoverResult {
   double max_angle_of_attack_deg = 0.0;   // over the span: the linear lift knows no stall
   RotorParameters rotor;
   int coupled_iterations = 0;
+  Convergence convergence;                // of the coupled Newton iteration (its governing equation)
 };
 
 // Throws rota::ConvergenceError when no equilibrium is found, InputError-free (the case is valid).

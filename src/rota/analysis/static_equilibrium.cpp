@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rota/analysis/banded_solver.hpp"
+#include "rota/analysis/convergence.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -13,6 +14,7 @@ namespace {
 struct StepOutcome {
   bool converged = false;
   int iterations = 0;
+  Convergence convergence;
 };
 
 // The axial dofs. With the exact kinematics a flap or lag deflection w needs the axial
@@ -71,7 +73,9 @@ struct AxialBlock {
 // Newton from q at the model's current load factor, with a backtracking line search on |R|.
 // `start_R`, `start_K`: the residual and the tangent at the starting q when already known (the
 // first load step starts where the force scale was measured); R: the residual at the final q.
-StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double force_scale,
+// load_norm: |R| of the full load on the undeformed blade, the size of the applied and
+// centrifugal terms that the elastic forces cancel (with |K||q| for the elastic ones: the floor).
+StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double force_scale, double load_norm,
                    const StaticOptions& o, std::vector<double>& history, BandedLU& lu,
                    const Eigen::VectorXd* start_R, const Eigen::MatrixXd* start_K, Eigen::VectorXd& R) {
   StepOutcome out;
@@ -81,11 +85,18 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   AxialBlock axial(model);
   bool rebuild = true;      // factor the tangent at the current q before the next step
   double previous = norm;   // |R| before the last step
+  // round-off floor of |R|: the applied and centrifugal forces, and the elastic forces bounded by
+  // |K||q| at the last tangent (they cancel to |R|); relative to the force scale, as the tolerance
+  double elastic_terms = 0.0;
+  ConvergenceTest test;
+  auto converged = [&](bool stalled) {
+    const ResidualPart part{norm / force_scale, roundoff_floor(load_norm + elastic_terms) / force_scale, o.tolerance};
+    out.converged = test.check(part, out.iterations, stalled);
+    out.convergence = test.result();
+    return out.converged;
+  };
   for (int it = 0; it < o.max_iterations; ++it) {
-    if (norm <= o.tolerance * force_scale) {
-      out.converged = true;
-      return out;
-    }
+    if (converged(false)) return out;
     // The tangent is reused while each step still cuts |R| ten-fold (its assembly costs far
     // more than a residual); it is rebuilt at the current state otherwise.
     if (norm > 0.1 * previous) rebuild = true;
@@ -97,16 +108,14 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
       start_K = nullptr;
       lu.compute(K);
       axial.factor(K);
+      elastic_terms = (K.cwiseAbs() * q.cwiseAbs()).norm();
     }
     rebuild = false;
     previous = norm;
     const Eigen::VectorXd dq = lu.solve(-R);
     if (!dq.allFinite()) return out;
-    // a Newton correction at the round-off level of q: converged as far as arithmetic allows
-    if (exact && dq.norm() <= 1e-13 * std::max(q.norm(), 1e-300) && norm <= 1e3 * o.tolerance * force_scale) {
-      out.converged = true;
-      return out;
-    }
+    // a Newton correction at the round-off level of q: |R| can fall no further
+    if (exact && dq.norm() <= 1e-13 * std::max(q.norm(), 1e-300) && converged(true)) return out;
     double step = 1.0;
     bool accepted = false;
     for (int ls = 0; ls < 8; ++ls, step *= 0.5) {
@@ -124,11 +133,14 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     ++out.iterations;
     history.push_back(norm);
     if (!accepted) {
-      if (exact) return out;  // even the exact tangent gives no descent
+      if (exact) {  // even the exact tangent gives no descent: at the floor, or stuck
+        converged(true);
+        return out;
+      }
       rebuild = true;
     }
   }
-  out.converged = norm <= o.tolerance * force_scale;
+  converged(true);  // the last iterate: at the floor is as far as it goes
   return out;
 }
 
@@ -156,9 +168,10 @@ StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOpt
     model.set_load_factor(target);
     Eigen::VectorXd trial = q;
     const bool first = from_zero && done == 0.0 && target == 1.0;  // from q = 0 at the full load: R0, K0 hold
-    const StepOutcome s = newton(model, trial, force_scale, o, res.residual_history, lu, first ? &R0 : nullptr,
+    const StepOutcome s = newton(model, trial, force_scale, load_norm, o, res.residual_history, lu, first ? &R0 : nullptr,
                                  first ? &K0 : nullptr, R);
     res.iterations += s.iterations;
+    res.convergence = s.convergence;
     if (s.converged) {
       q = trial;
       done = target;
@@ -168,18 +181,19 @@ StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOpt
       step *= 0.5;
       if (!from_zero) throw ConvergenceError("static equilibrium: no convergence from the given start");
       if (step < 1.0 / o.max_load_steps) {
-        std::string hist;
-        for (double h : res.residual_history) hist += fmt::format(" {:.3e}", h);
+        std::vector<double> relative = res.residual_history;
+        for (double& h : relative) h /= force_scale;
         throw ConvergenceError(fmt::format(
-            "static equilibrium did not converge: stalled at load factor {:.4f} after {} Newton iterations "
-            "(residual history:{}). Check the loads and stiffnesses, or refine the mesh.",
-            done, res.iterations, hist));
+            "static equilibrium did not converge: stalled at load factor {:.4f}; |R| / force scale: {}. "
+            "Check the loads and stiffnesses, refine the mesh, or allow more Newton iterations or load steps.",
+            done, residual_summary(relative, res.iterations, o.tolerance, s.convergence.floor)));
       }
     }
   }
   model.set_load_factor(1.0);
   res.q = q;
   res.residual_norm = R.norm();  // the last Newton step ended at the full load, at q
+  res.convergence.iterations = res.iterations;
   res.stations = model.deflections(q);
   res.tip = res.stations.back();
   return res;

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/beam/blade_model.hpp"
 
 namespace rota::analysis {
@@ -25,9 +26,10 @@ struct StaticResult {
   int load_steps = 1;
   double residual_norm = 0.0;               // |R| at the solution (force units)
   std::vector<double> residual_history;     // |R| after each iteration
+  Convergence convergence;                  // how the full-load solution was accepted (|R| / force scale)
 };
 
-// Throws rota::ConvergenceError (with the residual history) when no equilibrium is found.
+// Throws rota::ConvergenceError (with a summary of the residuals) when no equilibrium is found.
 StaticResult solve_static(const beam::BladeModel& model, const StaticOptions& options = {});
 
 }  // namespace rota::analysis

@@ -4,7 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/analysis/floquet.hpp"
+#include "rota/analysis/harmonic_balance.hpp"
 #include "rota/core/error.hpp"
 
 namespace rota::analysis {
@@ -12,17 +14,31 @@ namespace {
 
 double inf_norm(const Eigen::VectorXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
 
+// The round-off floor of an acceleration correction d = M^-1 f: f's floor (the modal equations'
+// cancelling terms) through |M^-1|_inf.
+double correction_floor(double f_terms, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+  return roundoff_floor(f_terms) * lu.inverse().cwiseAbs().rowwise().sum().maxCoeff();
+}
+
+// One acceleration correction's decision: relative to the state's scale, against the tolerance,
+// or at the floor of the correction once it stalls.
+ResidualPart correction_part(double step, double floor, double scale, double tolerance) {
+  const double s = std::max(scale, 1e-300);
+  return {step / s, floor / s, tolerance};
+}
+
 // y'' from f(y, y', y'') = 0 at one azimuth, by the fixed point y'' <- y'' - M_r^-1 f.
 class AccelerationSolver {
  public:
   AccelerationSolver(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, const TimeMarchingOptions& o)
-      : blade_(blade), u_(u), mu_(mu), o_(o) {}
+      : blade_(blade), u_(u), mu_(mu), o_(o), f_terms_(modal_reference_terms(blade)) {}
 
   // The modal mass at this state: the iteration matrix until the next refresh.
   void refresh_mass(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& ypp) {
     const rotor::ModalEvaluation ev = blade_.evaluate(u_, mu_, psi, y, yp, ypp, true);
     ++evaluations, ++mass_updates;
     mass_.compute(ev.M);
+    floor_ = correction_floor(f_terms_, mass_);
   }
 
   // ypp: the starting guess in, the acceleration out. Returns the evaluation at the last iterate
@@ -31,6 +47,7 @@ class AccelerationSolver {
   rotor::ModalEvaluation solve(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& ypp) {
     bool refreshed = false;
     double previous = INFINITY;
+    ConvergenceTest test;
     for (int it = 0; it < o_.max_acceleration_iterations; ++it) {
       rotor::ModalEvaluation ev = blade_.evaluate(u_, mu_, psi, y, yp, ypp, false);
       ++evaluations;
@@ -40,18 +57,20 @@ class AccelerationSolver {
                                " rad (the response diverged)");
       ypp -= d;
       const double step = inf_norm(d), scale = inf_norm(ypp) + inf_norm(yp) + inf_norm(y);
-      if (step <= o_.acceleration_tolerance * scale) return ev;
       // stalled: M_r is too far from this azimuth's mass (refresh it), or, once refreshed (the
-      // next correction exact but for round-off), the round-off floor of f is reached
-      if (it > 0 && step > 0.25 * previous) {
-        if (refreshed) return ev;
+      // next correction exact but for round-off), at the round-off floor of f when it is within it
+      const bool stalled = it > 0 && step > 0.25 * previous;
+      if (test.check(correction_part(step, floor_, scale, o_.acceleration_tolerance), it, stalled && refreshed))
+        return ev;
+      if (stalled && !refreshed) {
         refresh_mass(psi, y, yp, ypp);
         refreshed = true;
       }
       previous = step;
     }
     throw ConvergenceError("time marching: the acceleration iteration did not converge at psi = " +
-                           std::to_string(psi) + " rad");
+                           std::to_string(psi) + " rad (correction / state: " + test.summary() +
+                           "); try more steps per revolution or more acceleration iterations");
   }
 
   int evaluations = 0, mass_updates = 0;
@@ -61,6 +80,7 @@ class AccelerationSolver {
   const rotor::Controls& u_;
   double mu_;
   const TimeMarchingOptions& o_;
+  double f_terms_ = 0.0, floor_ = 0.0;  // the modal equations' terms; the correction's floor
   Eigen::PartialPivLU<Eigen::MatrixXd> mass_;
 };
 
@@ -87,13 +107,17 @@ std::string history_text(const std::vector<double>& h) {
 
 // The end of a revolution: its periodicity error against the last start recorded; when within
 // the tolerance, the result filled in from the revolution's samples (true).
+// The error's round-off floor (it is relative to |x|): the revolution's N steps each add round-off
+// of the state's size, accumulated at worst linearly.
 bool periodic(TimeMarchingResult& out, const Eigen::VectorXd& x, int rev, std::vector<Eigen::VectorXd>& samples,
-              std::vector<rotor::Load6>& root, const TimeMarchingOptions& o) {
+              std::vector<rotor::Load6>& root, const TimeMarchingOptions& o, ConvergenceTest& test) {
   const double e = inf_norm(x - out.starts.back()) / (inf_norm(x) + o.absolute_tolerance / o.tolerance);
   out.history.push_back(e);
   out.starts.push_back(x);
   if (o.progress) o.progress(rev, e);
-  if (e > o.tolerance) return false;
+  const bool last = rev >= o.max_revolutions;
+  if (!test.check(ResidualPart{e, roundoff_floor(out.steps_per_rev), o.tolerance}, rev, last)) return false;
+  out.convergence = test.result();
   out.revolutions = rev;
   out.periodicity_error = e;
   out.response = rotor::FourierSeries::fit(samples, o.harmonics);
@@ -118,9 +142,12 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
   TimeMarchingResult out;
   out.steps_per_rev = N;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  const double f_terms = modal_reference_terms(blade);
+  double floor = 0.0;  // of an acceleration correction with the current iteration matrix
   auto refresh = [&](double psi, const Eigen::VectorXd& yy, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
     const rotor::ModalEvaluation ev = blade.evaluate(u, mu, psi, yy, vv, aa, true);
     lu.compute((1.0 - am) * ev.M + (1.0 - af) * ((gamma * h) * ev.C + (beta * h * h) * ev.K));
+    floor = correction_floor(f_terms, lu);
     ++out.mass_updates, ++out.evaluations;
   };
   auto state = [&] {
@@ -137,6 +164,7 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
     if (inf_norm(da) <= o.acceleration_tolerance * (inf_norm(a) + inf_norm(y) + 1e-300)) break;
   }
   out.starts.push_back(state());
+  ConvergenceTest periodicity;
   std::vector<Eigen::VectorXd> samples(N);
   std::vector<rotor::Load6> root(n);
   const int per_sample = N / n;
@@ -149,6 +177,7 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
       Eigen::VectorXd a1 = a;
       rotor::ModalEvaluation ev;
       bool converged = false;
+      ConvergenceTest step_test;
       for (int it = 0; it < o.max_acceleration_iterations && !converged; ++it) {
         const Eigen::VectorXd y1 = yp + (beta * h * h) * a1, v1 = vp + (gamma * h) * a1;
         ev = blade.evaluate(u, mu, k * h + (1.0 - af) * h, (1.0 - af) * y1 + af * y, (1.0 - af) * v1 + af * v,
@@ -156,12 +185,14 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
         ++out.evaluations;
         const Eigen::VectorXd da = lu.solve(ev.f);
         a1 -= da;
-        converged = inf_norm(da) <= o.acceleration_tolerance * (inf_norm(a1) + inf_norm(y) + 1e-300);
+        converged = step_test.check(correction_part(inf_norm(da), floor, inf_norm(a1) + inf_norm(y), o.acceleration_tolerance),
+                                    it, it + 1 == o.max_acceleration_iterations);
         if (!converged && it == 5) refresh(psi1, yp + (beta * h * h) * a1, vp + (gamma * h) * a1, a1);
       }
       if (!converged || !a1.allFinite())
         throw ConvergenceError("time marching: the implicit step did not converge in revolution " + std::to_string(rev) +
-                               "; periodicity error by revolution: " + history_text(out.history));
+                               " (correction / state: " + step_test.summary() +
+                               "); try more steps per revolution or more acceleration iterations");
       y = yp + (beta * h * h) * a1;
       v = vp + (gamma * h) * a1;
       a = a1;
@@ -180,11 +211,11 @@ TimeMarchingResult march_newmark(rotor::ModalBlade& blade, const rotor::Controls
         ++out.evaluations;
       }
     }
-    if (periodic(out, state(), rev, samples, root, o)) return out;
+    if (periodic(out, state(), rev, samples, root, o, periodicity)) return out;
   }
   throw ConvergenceError("time marching: no periodic response in " + std::to_string(o.max_revolutions) +
-                         " revolutions (tolerance " + history_text({o.tolerance}) +
-                         "); periodicity error by revolution: " + history_text(out.history));
+                         " revolutions (periodicity error " + periodicity.summary() +
+                         "); try more revolutions or structural damping");
 }
 
 TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, double mu, Eigen::VectorXd y,
@@ -214,6 +245,7 @@ TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, dou
     return x;
   };
   out.starts.push_back(state());
+  ConvergenceTest periodicity;
   std::vector<Eigen::VectorXd> samples(N);
   std::vector<rotor::Load6> root(n);
   for (int rev = 1; rev <= o.max_revolutions; ++rev) {
@@ -240,15 +272,15 @@ TimeMarchingResult march(rotor::ModalBlade& blade, const rotor::Controls& u, dou
         throw ConvergenceError("time marching: the response diverged in revolution " + std::to_string(rev) +
                                "; periodicity error by revolution: " + history_text(out.history));
     }
-    if (periodic(out, state(), rev, samples, root, o)) {
+    if (periodic(out, state(), rev, samples, root, o, periodicity)) {
       out.evaluations = acc.evaluations;
       out.mass_updates = acc.mass_updates;
       return out;
     }
   }
   throw ConvergenceError("time marching: no periodic response in " + std::to_string(o.max_revolutions) +
-                         " revolutions (tolerance " + history_text({o.tolerance}) +
-                         "); periodicity error by revolution: " + history_text(out.history));
+                         " revolutions (periodicity error " + periodicity.summary() +
+                         "); try more revolutions or structural damping");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/rotor/fourier_series.hpp"
 #include "rota/rotor/hub_loads.hpp"
 #include "rota/rotor/modal_blade.hpp"
@@ -53,6 +54,7 @@ struct TimeMarchingResult {
   int steps_per_rev = 0;
   int evaluations = 0;                    // ModalBlade::evaluate calls (plain and with derivatives)
   int mass_updates = 0;                   // of them with derivatives (M_r)
+  Convergence convergence;                // of the periodicity error (iterations: revolutions)
 };
 
 // From y(0) = y0, y'(0) = 0, or from a periodic series' state at psi = 0. Throws

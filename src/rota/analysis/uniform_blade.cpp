@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/analysis/free_vibration.hpp"
 #include "rota/core/error.hpp"
 
@@ -64,12 +65,18 @@ beam::StructuralCase tune_uniform_blade(const beam::StructuralCase& c, const Uni
     const Fundamentals f = fundamentals(with_stiffness(c, t, x));
     return Eigen::Vector3d(f.flap, f.lag, f.torsion);
   };
-  // Newton on log(stiffness) with a diagonal finite-difference Jacobian of the squared frequencies
-  for (int it = 0; it < 30; ++it) {
+  // Newton on log(stiffness) with a diagonal finite-difference Jacobian of the squared frequencies.
+  // The relative error's floor: the eigenvalues' round-off is relative to the largest of the three
+  // (omega^2 spread over (f_max / f_min)^2), halved in the frequency.
+  const double spread = std::pow(target.maxCoeff() / target.minCoeff(), 2);
+  ConvergenceTest test;
+  constexpr int kMaxIterations = 30;
+  for (int it = 0; it < kMaxIterations; ++it) {
     const Eigen::Vector3d f = freq(s);
     if (f.minCoeff() <= 0) throw ConvergenceError("uniform blade: a fundamental mode (1F, 1L or 1T) was not found");
     const Eigen::Vector3d err = (f - target).cwiseQuotient(target);
-    if (err.cwiseAbs().maxCoeff() < 1e-7) return with_stiffness(c, t, s);
+    if (test.check(ResidualPart{err.cwiseAbs().maxCoeff(), roundoff_floor(spread), 1e-7}, it, it + 1 == kMaxIterations))
+      return with_stiffness(c, t, s);
     for (int k = 0; k < 3; ++k) {
       Eigen::Vector3d sp = s;
       sp(k) *= 1.01;
@@ -80,8 +87,10 @@ beam::StructuralCase tune_uniform_blade(const beam::StructuralCase& c, const Uni
       s(k) *= std::exp(step);
     }
   }
-  throw ConvergenceError(fmt::format("uniform blade: the stiffnesses for {:.4g}/{:.4g}/{:.4g} per rev were not found",
-                                     t.flap_per_rev, t.lag_per_rev, t.torsion_per_rev));
+  throw ConvergenceError(fmt::format("uniform blade: the stiffnesses for {:.4g}/{:.4g}/{:.4g} per rev were not found "
+                                     "(relative frequency error {}); check that the targets are ordered as a "
+                                     "uniform blade can have them",
+                                     t.flap_per_rev, t.lag_per_rev, t.torsion_per_rev, test.summary()));
 }
 
 }  // namespace rota::analysis

@@ -47,6 +47,14 @@ Json deflection_json(const beam::NodeDeflection& d, bool position) {
   return j;
 }
 
+Json convergence_json(const analysis::Convergence& c) {
+  return {{"residual", c.residual},
+          {"floor", c.floor},
+          {"tolerance", c.tolerance},
+          {"iterations", c.iterations},
+          {"accepted_by", analysis::accepted_by_name(c.accepted_by)}};
+}
+
 Json static_result_json(const analysis::StaticResult& r) {
   Json stations = Json::array();
   for (const auto& d : r.stations) stations.push_back(deflection_json(d, true));
@@ -55,14 +63,16 @@ Json static_result_json(const analysis::StaticResult& r) {
           {"iterations", r.iterations},
           {"residual_norm", r.residual_norm},
           {"residual_history", numbers(r.residual_history)},
-          {"load_steps", r.load_steps}};
+          {"load_steps", r.load_steps},
+          {"convergence", convergence_json(r.convergence)}};
 }
 
 Json equilibrium_summary_json(const analysis::StaticResult& r) {
   return {{"tip", deflection_json(r.tip, false)},
           {"iterations", r.iterations},
           {"residual_norm", r.residual_norm},
-          {"load_steps", r.load_steps}};
+          {"load_steps", r.load_steps},
+          {"convergence", convergence_json(r.convergence)}};
 }
 
 Json modes_result_json(const analysis::ModesResult& r) {

@@ -17,9 +17,13 @@ Json blade_units_json(const std::string& units);
 // {u1, u2, u3, twist, slope_flap, slope_lag}; with `position` first r, s and tip_part too.
 Json deflection_json(const beam::NodeDeflection& d, bool position);
 
-// {tip, stations, iterations, residual_norm, residual_history, load_steps}.
+// {residual, floor, tolerance, iterations, accepted_by: "tolerance" | "floor"}: how an iterative
+// solution was accepted (residual and floor in the units of the tolerance).
+Json convergence_json(const analysis::Convergence& c);
+
+// {tip, stations, iterations, residual_norm, residual_history, load_steps, convergence}.
 Json static_result_json(const analysis::StaticResult& r);
-// {tip, iterations, residual_norm, load_steps}: the equilibrium the modes are about.
+// {tip, iterations, residual_norm, load_steps, convergence}: the equilibrium the modes are about.
 Json equilibrium_summary_json(const analysis::StaticResult& r);
 // {equilibrium, modes: [{index, label, frequency_hz, frequency_per_rev, participation: {flap,
 // lag, torsion, axial}, shape: {r: [...], s, flap, lag, torsion, axial}}]}.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rota/analysis/trim_equations.hpp"
+#include "rota/io/blade_output.hpp"
 #include "rota/io/section_output.hpp"
 
 namespace rota::io {
@@ -92,10 +93,12 @@ Json flight_result_json(const analysis::ForwardFlightResult& r, const analysis::
   for (const analysis::TipSample& t : r.tip)
     tip.push_back({{"psi_deg", t.psi / kDeg}, {"lag", t.lag}, {"flap", t.flap}, {"twist", t.twist}});
   out["tip_response"] = tip;
-  out["convergence"] = {{"iterations", r.iterations},
-                        {"continuation_steps", r.continuation_steps},
-                        {"residual_history", r.residual_history},
-                        {"trim_residual_history", r.trim_residual_history}};
+  Json conv = convergence_json(r.convergence);
+  conv["iterations"] = r.iterations;
+  conv["continuation_steps"] = r.continuation_steps;
+  conv["residual_history"] = r.residual_history;
+  conv["trim_residual_history"] = r.trim_residual_history;
+  out["convergence"] = conv;
   if (fl) {
     Json fj = Json::array();
     for (const analysis::FloquetExponent& e : fl->exponents)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "rota/io/blade_output.hpp"
 #include "rota/io/section_output.hpp"
 
 namespace rota::io {
@@ -27,18 +28,22 @@ std::string csv_field(const std::string& s) {
 
 Json sensitivity_json(const analysis::FlightSensitivity& s) {
   Json params = Json::array();
-  for (const analysis::ParameterSensitivity& p : s.parameters)
-    params.push_back({{"name", p.name},
-                      {"value", p.value},
-                      {"step", p.step},
-                      {"seconds", p.seconds},
-                      {"derivatives", named(p.derivative)}});
+  for (const analysis::ParameterSensitivity& p : s.parameters) {
+    Json pj = {{"name", p.name},
+               {"value", p.value},
+               {"step", p.step},
+               {"seconds", p.seconds},
+               {"derivatives", named(p.derivative)}};
+    if (p.convergence) pj["convergence"] = convergence_json(*p.convergence);
+    params.push_back(pj);
+  }
   return {{"method", analysis::sensitivity_method_name(s.method)},
           {"units",
            "per unit of the parameter as written in the case; controls (collective, cyclic, shaft angle) in rad, "
            "inflow ratio, C_T, tip flapping / (R - e); N_b/rev hub loads (fixed frame) over m0 Omega^2 R^2 "
            "(forces) and m0 Omega^2 R^3 (moments); objective = analysis::vibration_objective"},
           {"baseline", named(s.baseline)},
+          {"convergence", convergence_json(s.convergence)},
           {"setup_s", s.setup_seconds},
           {"wall_time_s", s.seconds},
           {"parameters", params}};

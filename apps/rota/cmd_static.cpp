@@ -30,8 +30,11 @@ void print_static(const BladeRun& run, const analysis::StaticResult& r) {
   std::cout << fmt::format("\ntip: u1 = {:.6g} {}, u2 = {:.6g} {}, u3 = {:.6g} {}, twist = {:.6g} rad, "
                            "slope_flap = {:.6g}, slope_lag = {:.6g}\n",
                            t.u1, u.length, t.u2, u.length, t.u3, u.length, t.twist, t.slope_flap, t.slope_lag);
-  std::cout << fmt::format("Newton: {} iterations in {} load step{}, residual {:.3e} {}\n", r.iterations,
-                           r.load_steps, r.load_steps == 1 ? "" : "s", r.residual_norm, u.force);
+  std::cout << fmt::format("Newton: {} iterations in {} load step{}, residual {:.3e} {}{}\n", r.iterations,
+                           r.load_steps, r.load_steps == 1 ? "" : "s", r.residual_norm, u.force,
+                           r.convergence.accepted_by == analysis::Convergence::AcceptedBy::floor
+                               ? " (at the round-off floor, above the tolerance)"
+                               : "");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cmd_common.hpp"
 #include "progress.hpp"
@@ -15,6 +16,7 @@
 #include "rota/analysis/forward_flight.hpp"
 #include "rota/analysis/time_marching.hpp"
 #include "rota/analysis/trim_equations.hpp"
+#include "rota/io/blade_output.hpp"
 #include "rota/io/case_edit.hpp"
 #include "rota/io/flight_output.hpp"
 #include "rota/io/plots.hpp"
@@ -140,6 +142,7 @@ int run_flight(const FlightOptions& o, bool floquet) {
     sens = analysis::flight_sensitivities(r, params, so);
   }
   std::string method = "harmonic balance";
+  std::optional<analysis::Convergence> periodicity;  // of the time-marching response
   if (o.method == "time-marching") {
     // the response again, at the trimmed controls, by marching from the rest state
     analysis::TimeMarchingOptions to;
@@ -155,6 +158,7 @@ int run_flight(const FlightOptions& o, bool floquet) {
     const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
         *r.blade, r.controls, r.condition.advance_ratio, Eigen::VectorXd::Zero(r.blade->modes()), to);
     r.response = tm.response;
+    periodicity = tm.convergence;
     r.hub = rotor::hub_loads(tm.root, r.hub.blades, int(r.hub.harmonics.size()));
     for (analysis::TipSample& t : r.tip) {
       const beam::NodeDeflection d = r.blade->model().deflections(r.blade->physical(r.response.value(t.psi))).back();
@@ -174,6 +178,7 @@ int run_flight(const FlightOptions& o, bool floquet) {
   const analysis::FloquetResult* flp = fl ? &*fl : nullptr;
   io::Json body = io::flight_result_json(r, flp);
   body["method"] = method;
+  if (periodicity) body["periodicity_convergence"] = io::convergence_json(*periodicity);
   if (sens) body["sensitivities"] = io::sensitivity_json(*sens);
   const io::Json doc = result_document(floquet ? "floquet" : "trim", run, seconds_since(t0), body);
   if (!o.json) print_flight(run, r, flp, method);

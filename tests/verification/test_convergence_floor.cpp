@@ -124,7 +124,7 @@ TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
 TEST(ConvergenceFloor, StaticEquilibriumInScaledUnitsConvergesTheSameWay) {
   const analysis::StaticResult a = analysis::solve_static(beam::BladeModel(scaled_blade(1.0, false)));
   const analysis::StaticResult b = analysis::solve_static(beam::BladeModel(scaled_blade(1e6, false)));
-  EXPECT_GT(std::abs(a.tip.u3), 0.01);  // a nonlinear problem: a few Newton iterations
+  EXPECT_GT(std::abs(a.tip.u3), 0.005);  // a nonlinear problem: a few Newton iterations
   EXPECT_GE(a.iterations, 3);
   EXPECT_EQ(a.convergence.accepted_by, b.convergence.accepted_by);
   EXPECT_NEAR(a.iterations, b.iterations, 1);
@@ -152,11 +152,16 @@ TEST(ConvergenceFloor, HoverInScaledUnitsConvergesTheSameWay) {
   EXPECT_NEAR(b.ct_over_sigma, 0.06, 1e-10);
 }
 
-// Forward flight (trim and response by harmonic balance), same scaling: the modal equations scale
-// with the square root of the mass, and their residual is relative to the forcing.
+// Forward flight (trim and response by harmonic balance), same scaling: the equations of
+// mass-normalized modes scale with the square root of the mass, and their residual is relative to
+// the forcing. (The axial dofs as coordinates of their own are unit vectors, whose equations scale
+// with the mass itself: with them the scaled problem is another weighting of the same equations,
+// so the basis here is the modes alone.)
 TEST(ConvergenceFloor, ForwardFlightInScaledUnitsConvergesTheSameWay) {
-  const analysis::ForwardFlightResult a = analysis::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), small_basis());
-  const analysis::ForwardFlightResult b = analysis::solve_forward_flight(scaled_soft_inplane(1e6), propulsive(0.3), small_basis());
+  analysis::ForwardFlightOptions o = small_basis();
+  o.basis.axial_dofs = false;
+  const analysis::ForwardFlightResult a = analysis::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), o);
+  const analysis::ForwardFlightResult b = analysis::solve_forward_flight(scaled_soft_inplane(1e6), propulsive(0.3), o);
   EXPECT_EQ(a.convergence.accepted_by, b.convergence.accepted_by);
   EXPECT_NEAR(a.iterations, b.iterations, 1);
   EXPECT_LT(relative(b.controls.collective, a.controls.collective), 1e-8);

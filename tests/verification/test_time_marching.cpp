@@ -160,8 +160,9 @@ TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
   EXPECT_GE(checked, 3);
 }
 
-// Not periodic within the revolutions allowed: an error with the history, never a result.
-TEST(TimeMarching, NotConvergedThrowsWithTheHistory) {
+// Not periodic within the revolutions allowed: an error with the first, best and last periodicity
+// error, never a result.
+TEST(TimeMarching, NotConvergedThrowsWithASummary) {
   rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
   rotor::Controls u;
   u.collective = 6.0 * kDeg;
@@ -171,7 +172,9 @@ TEST(TimeMarching, NotConvergedThrowsWithTheHistory) {
     analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
     FAIL() << "no error";
   } catch (const ConvergenceError& e) {
-    EXPECT_NE(std::string(e.what()).find("periodicity error by revolution"), std::string::npos) << e.what();
+    const std::string m = e.what();
+    EXPECT_NE(m.find("periodicity error residual first"), std::string::npos) << m;
+    EXPECT_NE(m.find("after 2 iterations"), std::string::npos) << m;
   }
   o.load_samples = 6;  // not a multiple of the 4 blades
   EXPECT_THROW(analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o), std::invalid_argument);

@@ -12,6 +12,10 @@ double roundoff_floor(double term_scale) {
   return kFloorSafety * std::numeric_limits<double>::epsilon() * std::abs(term_scale);
 }
 
+Eigen::VectorXd product_terms(const Eigen::MatrixXd& K, const Eigen::VectorXd& q) {
+  return (K.cwiseAbs2() * q.cwiseAbs2()).cwiseSqrt();
+}
+
 std::string accepted_by_name(Convergence::AcceptedBy a) {
   return a == Convergence::AcceptedBy::floor ? "floor" : "tolerance";
 }

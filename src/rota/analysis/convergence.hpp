@@ -2,6 +2,7 @@
 // When an iterative solution is converged: its residual below the requested tolerance, or at the
 // round-off floor of the residual's own arithmetic and no longer falling. Shared by every
 // Newton-type loop (static, hover, forward flight, time marching, frequency tuning).
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -9,10 +10,14 @@ namespace rota::analysis {
 
 // The floor of a residual whose terms are of size `term_scale` (in the residual's units):
 // kFloorSafety * eps * term_scale. The factor covers the accumulation of round-off over the sums
-// of an element and the assembly (a few tens of terms add per entry, errors growing as their
-// square root or count) and the conditioning of the step that lands at the floor.
-constexpr double kFloorSafety = 32.0;
+// of an element and the assembly (a few tens of terms per entry, errors growing as the square
+// root of their count: ~5) and the conditioning of the step that lands at the floor (~3).
+constexpr double kFloorSafety = 16.0;
 double roundoff_floor(double term_scale);
+// The size of the terms K_ij q_j of each row of K q, root-sum-square (rounding errors of
+// independent terms add so): how far the residual moves when q is rounded to its representation,
+// the floor of a residual whose tangent is K at the state q (the elastic forces of the blade).
+Eigen::VectorXd product_terms(const Eigen::MatrixXd& K, const Eigen::VectorXd& q);
 // A residual within this factor of its floor is at the floor.
 constexpr double kFloorBand = 4.0;
 // A step that reduces the residual by less than this factor has stalled.

@@ -159,8 +159,8 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   };
   // The round-off floor of f (relative to the forcing): the terms that cancel in it are the
   // reference state's (the centrifugal, applied and aerodynamic loads at rest against the elastic
-  // forces, bounded by |R(0)| + |K||q_ref|, projected on |Phi| and over Omega^2, as f is), the
-  // response's (|df/dY||Y| at the last Jacobian) and the forcing itself. The trim equations'
+  // forces' terms, modal_reference_terms), the response's (the terms of df/dY Y at the last
+  // Jacobian) and the forcing itself. The trim equations'
   // floor: the size of the hub coefficients, the flapping and the controls entering them.
   const double reference_terms = modal_reference_terms(blade);
   double response_terms = 0.0;
@@ -236,7 +236,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       if (fresh) {
         const Eigen::MatrixXd J = eq.jacobian(Y, u, s);
         lu.compute(J);
-        response_terms = (s.hb.d_residual.cwiseAbs() * Y.cwiseAbs()).maxCoeff();
+        response_terms = product_terms(s.hb.d_residual, Y).maxCoeff();
         updates.clear();
         // The axial coordinates' correction: the Newton step is linear, but the foreshortening
         // of a flap change is quadratic and stiff (EA), so after each step the axial equations

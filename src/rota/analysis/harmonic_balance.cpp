@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rota/analysis/convergence.hpp"
 #include "rota/analysis/flight_parallel.hpp"
 
 namespace rota::analysis {
@@ -19,7 +20,7 @@ double modal_reference_terms(const rotor::ModalBlade& blade) {
   const beam::BladeModel& m = blade.model();
   const Eigen::VectorXd& q_ref = blade.basis().q_ref;
   const Eigen::VectorXd t =
-      m.static_residual(Eigen::VectorXd::Zero(m.dofs())).cwiseAbs() + m.stiffness(q_ref).cwiseAbs() * q_ref.cwiseAbs();
+      m.static_residual(Eigen::VectorXd::Zero(m.dofs())).cwiseAbs() + product_terms(m.stiffness(q_ref), q_ref);
   return (blade.basis().shapes.cwiseAbs().transpose() * t).maxCoeff() / (blade.omega() * blade.omega());
 }
 

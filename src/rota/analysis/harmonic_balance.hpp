@@ -44,8 +44,8 @@ class HarmonicBalance {
 };
 
 // The size of the terms that cancel in the modal equations f = Phi^T R / Omega^2 at the blade's
-// reference state: the loads at rest on the undeformed blade and the elastic forces there,
-// bounded by |R(0)| + |K(q_ref)||q_ref|, projected on |Phi|, largest coordinate (for round-off floors).
+// reference state: the loads at rest on the undeformed blade and the elastic forces' terms there,
+// |R(0)| + product_terms(K(q_ref), q_ref), projected on |Phi|, largest coordinate (for round-off floors).
 double modal_reference_terms(const rotor::ModalBlade& blade);
 
 // The default number of azimuths: a multiple of the blade count, at least 4 N_h + 4 and 24.

@@ -200,8 +200,8 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   auto g_inflow = [&](double l, double ct) { return u.inflow ? 2.0 * l * std::abs(l) - ct : 0.0; };
   auto g_thrust = [&](double ct) { return u.collective ? ct / sigma - *o.ct_over_sigma : 0.0; };
   Equations e = evaluate(model, q);
-  // Round-off floors: the blade's as in the static equilibrium (the loads, and the elastic forces
-  // bounded by |K||q| at the last Jacobian), the momentum equation's and the thrust equation's
+  // Round-off floors: the blade's as in the static equilibrium (the loads, and the elastic forces'
+  // terms K_ij q_j at the last Jacobian), the momentum equation's and the thrust equation's
   // from the sizes of their two terms.
   ConvergenceTest test;
   double elastic_terms = 0.0;
@@ -231,7 +231,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
     if (!have_jacobian || m0 > 1e-2 * merit_before) {
       J = jacobian(c, model, q, lam, theta, u, sigma);
       J.factored = lu.compute(J.K);
-      elastic_terms = (J.K.cwiseAbs() * q.cwiseAbs()).norm();
+      elastic_terms = product_terms(J.K, q).norm();
       have_jacobian = fresh = true;
     }
     merit_before = m0;

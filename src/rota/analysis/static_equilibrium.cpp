@@ -85,11 +85,12 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   AxialBlock axial(model);
   bool rebuild = true;      // factor the tangent at the current q before the next step
   double previous = norm;   // |R| before the last step
-  // round-off floor of |R|: the applied and centrifugal forces, and the elastic forces bounded by
-  // |K||q| at the last tangent (they cancel to |R|); relative to the force scale, as the tolerance
-  double elastic_terms = 0.0;
+  // round-off floor of |R|: the applied and centrifugal forces, and the elastic forces' terms
+  // K_ij q_j with the last tangent (they cancel to |R|); relative to the force scale, as the tolerance
+  Eigen::MatrixXd K_last;
   ConvergenceTest test;
   auto converged = [&](bool stalled) {
+    const double elastic_terms = K_last.size() ? product_terms(K_last, q).norm() : 0.0;
     const ResidualPart part{norm / force_scale, roundoff_floor(load_norm + elastic_terms) / force_scale, o.tolerance};
     out.converged = test.check(part, out.iterations, stalled);
     out.convergence = test.result();
@@ -108,7 +109,7 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
       start_K = nullptr;
       lu.compute(K);
       axial.factor(K);
-      elastic_terms = (K.cwiseAbs() * q.cwiseAbs()).norm();
+      K_last = K;
     }
     rebuild = false;
     previous = norm;

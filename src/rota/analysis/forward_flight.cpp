@@ -160,8 +160,8 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   // The round-off floor of f (relative to the forcing): the terms that cancel in it are the
   // reference state's (the centrifugal, applied and aerodynamic loads at rest against the elastic
   // forces' terms, modal_reference_terms), the response's (the terms of df/dY Y at the last
-  // Jacobian) and the forcing itself. The trim equations'
-  // floor: the size of the hub coefficients, the flapping and the controls entering them.
+  // Jacobian) and the forcing itself. The trim equations' floor: the size of the hub
+  // coefficients, the flapping and the controls entering them.
   const double reference_terms = modal_reference_terms(blade);
   double response_terms = 0.0;
   ConvergenceTest test;

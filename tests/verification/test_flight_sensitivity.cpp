@@ -114,13 +114,18 @@ analysis::FlightSensitivity sensitivities(const analysis::ForwardFlightResult& b
   analysis::SensitivityOptions o;
   o.method = m;
   o.flight = fc.options();
+  // re-solves' step: 3 x the direct method's (the default is 10). The central differences'
+  // truncation dominates the comparison and falls with the step squared (tip sweep, largest
+  // relative difference: 7.7e-4, 2.1e-4, 6.5e-5, 3.5e-5 at factors 20, 10, 5, 3); the re-solves
+  // converge to their round-off floor, so the smaller step costs no accuracy.
+  o.resolve_step_factor = 3.0;
   return analysis::flight_sensitivities(base, ps, o);
 }
 
 // The four methods on one design and its parameters: direct-fixed-basis against fixed-basis
 // re-solves and direct (basis rebuilt) against rebuilt-basis re-solves to 2e-4 (each output
 // relative to its size, or to 1e-2 of its group's largest: the differences' truncation and the
-// re-solves' tolerance; measured at most 1.1e-4, on a hub-load component 1000 x smaller than the
+// re-solves' tolerance; measured at most 3.5e-5, on a hub-load component 1000 x smaller than the
 // largest, against fixed-basis re-solves that converge slowly); the fixed basis against the
 // rebuilt one is reported and bounded (the fixed-basis approximation, docs/theory-sensitivities.md).
 void compare_methods(const FlightCase& fc, const std::vector<analysis::DesignParameter>& ps, double fixed_vs_rebuilt) {

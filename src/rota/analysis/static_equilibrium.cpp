@@ -41,6 +41,16 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   double norm = R.norm();
 
   AxialCorrection axial(model);
+  // A blade on a hinge has no bending stiffness at the hinge but that of its centrifugal tension,
+  // and from rest (u = 0) it has no tension yet: a first Newton step would swing it by the whole
+  // load over the centrifugal softening alone. So the tension is set up first, on the axial dofs
+  // with the tangent at rest, before the first full step.
+  if (q.isZero(0.0) && !model.input().blade.root.hingeless() && !axial.empty()) {
+    axial.factor(start_K ? *start_K : model.stiffness(q));
+    axial.correct(model, q, R, Eigen::VectorXd::Zero(axial.axial_part(R).size()), 1, kAxialSweeps);
+    norm = R.norm();
+    start_K = nullptr;  // the tangent at the tensioned state is assembled for the first step
+  }
   bool rebuild = true;      // factor the tangent at the current q before the next step
   double previous = norm;   // |R| before the last step
   // round-off floor of |R|: the applied and centrifugal forces, and the elastic forces' terms

@@ -71,6 +71,7 @@ class BladeModel {
   const StructuralCase& input() const { return case_; }
   // Scales the applied loads and the rotational speed squared together (load stepping): 0..1.
   void set_load_factor(double f) { load_factor_ = f; }
+  double load_factor() const { return load_factor_; }
   // The air the blade moves through (used only when the case has aerodynamics).
   void set_inflow(const aero::Inflow& in) { inflow_ = in; }
   const aero::Inflow& inflow() const { return inflow_; }

@@ -1,4 +1,4 @@
-// Timing of forward flight (issue 5) on the shipped two-cell composite blade
+// Timing of forward flight on the shipped two-cell composite blade
 // (examples/composite_blade_two_cell.yaml) cut to 10 straight elements + 1 tip element, with the
 // aero of examples/forward_flight/soft_inplane_baseline.yaml (solidity 0.07: chord 0.27 m, Lock
 // number 5.5, a = 2 pi, C_d0 = 0.01) and a propulsive flight block set here (mu = 0.3,
@@ -26,7 +26,7 @@
 //    parameter; the time per additional parameter is the slope between P = 1 and P = 4.
 //  - sensitivity_ply: one ply angle (the top wall's, through the case text and the section
 //    analysis, as `rota trim --sensitivity` does it): the section re-analyses included.
-// Targets (issue 5, one core): trim under 0.5 s, Floquet under 0.3 s, the balance 20 x faster
+// Targets (one core): trim under 0.5 s, Floquet under 0.3 s, the balance 20 x faster
 // than marching at the same 4/rev accuracy.
 #include <benchmark/benchmark.h>
 

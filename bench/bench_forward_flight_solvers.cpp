@@ -10,7 +10,7 @@
 //    the 22 axial dofs as coordinates (where Floquet's time goes);
 //  - march_one_revolution: one revolution of time marching (a lightly damped lag mode needs
 //    tens to hundreds of them to settle; counters: steps, evaluations, those with M).
-// Target (issue): Floquet under 0.3 s on one core.
+// Target: Floquet under 0.3 s on one core.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Timing of one hover point and of a collective sweep (issue 4): the shipped single-cell composite
+// Timing of one hover point and of a collective sweep: the shipped single-cell composite
 // blade (examples/composite_blade_single_cell.yaml, a graphite/epoxy box spar whose section is
 // analysed once) cut to 10 straight elements + 1 swept-tip element (20 deg sweep), with a
 // BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective. The argument `modal`
@@ -15,7 +15,7 @@
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
 //    central differences of the residual (counter max_rel_diff: their largest difference
 //    relative to the largest entry).
-// Targets (issue 4): a point under 20 ms, the sweep under 0.5 s on one core, near-linear speed-up.
+// Targets: a point under 20 ms, the sweep under 0.5 s on one core, near-linear speed-up.
 #include <benchmark/benchmark.h>
 
 #include "../tests/example_blades.hpp"

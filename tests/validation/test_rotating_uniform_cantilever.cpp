@@ -16,7 +16,7 @@ using namespace rota::beam;
 // chordwise mode couples through Coriolis forces with the axial motion, which lowers it (up to
 // 1.5 % at mu = 10 compared with the inextensible sqrt(omega_flap^2 - Omega^2)). EI, m and L are
 // 1; rotary inertia and shear flexibility are made negligible (Euler-Bernoulli reference).
-// Tolerance 0.5 % (the issue's) with 20 elements. Measured: flap within 0.09 %, lag within 0.43 %
+// Tolerance 0.5 % (the target) with 20 elements. Measured: flap within 0.09 %, lag within 0.43 %
 // (at mu = 10). Both are below the reference and grow as mu^2 / (EA/EI), which is what linearizing
 // about the stretched equilibrium (about 1 % axial strain at mu = 10) instead of the undeformed
 // beam would give; we have not confirmed that this is the reference's choice.

@@ -55,7 +55,7 @@ std::vector<analysis::Mode> modes_of(const StructuralCase& c, int count) {
 
 }  // namespace
 
-// omega_n = (beta_n L)^2 sqrt(EI / m L^4). Tolerance 0.1 % (the issue's) with 20 elements; the
+// omega_n = (beta_n L)^2 sqrt(EI / m L^4). Tolerance 0.1 % (the target) with 20 elements; the
 // measured error is about 1e-6 (the remaining rotary inertia and shear, ~1e-7, and the mesh).
 TEST(BeamClosedForm, NonRotatingCantileverFlapAndLagWithinPointOnePercent) {
   const auto modes = modes_of(uniform_case(20, 0.0), 14);

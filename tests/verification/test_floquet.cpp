@@ -133,7 +133,7 @@ TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
 // The rigid flapping blade, the flap mode alone: beta'' + (gamma/8)(1 + 4/3 mu sin psi) beta' + ...
 // = 0 has the multiplier product exp(-2 pi gamma / 8), so a complex pair has Re s = -gamma/16 at
 // every mu (closed_form.md). The model differs from the classical equation in three ways that
-// the 2 % (issue's) tolerance covers, each quantified here:
+// the 2 % (target) tolerance covers, each quantified here:
 //  - reverse flow: the model carries no lift where U_eta < 0 (r < -mu sin psi on the retreating
 //    side), where the classical linear lift, extended there, is a NEGATIVE damping. Without it
 //    the mean damping coefficient is (gamma/8)(1 + mu^4/16) (the integral of

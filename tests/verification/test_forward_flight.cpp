@@ -115,7 +115,7 @@ TEST(ForwardFlight, HarmonicBalanceJacobianMatchesCentralDifferences) {
 // 3 deg, C_T / sigma = 0.06, zero first-harmonic flapping, so that the tip-path plane is the shaft
 // plane as the formula assumes) at mu = 0.1-0.3: C_T / sigma against
 // (a/2)[(theta_0/3)(1 + 3/2 mu^2) + (mu/2) theta_1s - lambda/2] at the trimmed theta_0, theta_1s and
-// lambda (closed_form.md; the lateral cyclic does not enter it). Tolerance 2 % (the issue's).
+// lambda (closed_form.md; the lateral cyclic does not enter it). Tolerance 2 % (the target).
 // Reverse flow is `none`: the classical formula continues the attached-flow lift into the reverse
 // region (with the pointwise rule the thrust falls short by a share of order lambda mu^2).
 // What is left is the formula's linearization: the model keeps the exact angles and turns the

@@ -27,7 +27,7 @@ analysis::HoverOptions at_collective(double deg) {
 }  // namespace
 
 // s = -gamma/16 +- i sqrt(nu^2 - (gamma/16)^2) per rev at zero thrust. Tolerance 1 % (the
-// issue's): the model keeps what the closed form drops, the apparent mass (it adds rho pi b^2 / m
+// target): the model keeps what the closed form drops, the apparent mass (it adds rho pi b^2 / m
 // to the flap inertia, which grows with gamma b: 0.6 % at gamma = 8 with c/R = 0.02) and the
 // profile drag's share of the flap damping (C_d0 / a ~ 0.2 %).
 TEST(HoverClosedForm, RigidFlapEigenvalueOnASpringRestrainedHinge) {
@@ -82,7 +82,7 @@ TEST(HoverClosedForm, FlapDampingOfTheRigidBladeIsGammaOverEight) {
 
 // C_T / sigma = (a/2)(theta_0/3 - lambda/2) with lambda = sqrt(C_T/2), for a stiff untwisted
 // blade (hingeless here: the equilibrium coning of the stiff blade is negligible). Tolerance 1 %
-// (the issue's): the model's thrust includes the profile drag's vertical share (C_d0 lambda terms,
+// (the target): the model's thrust includes the profile drag's vertical share (C_d0 lambda terms,
 // ~0.2 %) and the elastic twist and coning of the blade.
 TEST(HoverClosedForm, ThrustOfAStiffUntwistedBladeWithMomentumInflow) {
   beam::StructuralCase c = test::rigid_flapping_blade(1.1, 6.0);

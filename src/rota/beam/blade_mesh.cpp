@@ -67,17 +67,12 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
   BladeMesh mesh;
   DofMap& d = mesh.dofs;
   const int mid0 = kNodeDofs * n_nodes;
-  // after the mid nodes: the tip's own axial strain at the junction (tip_junction.hpp), then the
-  // tip's own warping when it is not continuous
-  const bool turned_tip = Nt > 0 && (blade.tip.sweep_deg != 0.0 || blade.tip.anhedral_deg != 0.0);
-  const int tip_strain = turned_tip ? mid0 + kMidDofs * n_el : -1;
-  d.full_count = mid0 + kMidDofs * n_el + (turned_tip ? 1 : 0) + (split_tip_warping ? 1 : 0);
+  d.full_count = mid0 + kMidDofs * n_el + (split_tip_warping ? 1 : 0);
   d.full_field.resize(d.full_count, DofField::warping);
   for (int n = 0; n < n_nodes; ++n)
     for (int k = 0; k < kNodeDofs; ++k) d.full_field[kNodeDofs * n + k] = node_field(k);
   for (int e = 0; e < n_el; ++e)
     for (int k = 0; k < kMidDofs; ++k) d.full_field[mid0 + kMidDofs * e + k] = mid_field(k);
-  if (tip_strain >= 0) d.full_field[tip_strain] = DofField::axial;
 
   const Mat3<double> Tbr = blade_from_rotating(rotor.precone_deg * kDeg, rotor.collective_deg * kDeg);
   d.omega_blade = mul(Tbr, Vec3<double>{0.0, 0.0, rotor.omega()});
@@ -109,7 +104,6 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
       el.junction = true;
       const double bj = pretwist_at(blade.pretwist, e1 + Ls).first;
       el.junction_geometry = {Ttip, bj, bj};
-      if (tip_strain >= 0) el.full[kUx] = tip_strain;
       if (split_tip_warping) el.full[kAlpha] = d.full_count - 1;
     }
     const Vec3<double> rb{root[0] + el.origin_blade[0], root[1] + el.origin_blade[1], root[2] + el.origin_blade[2]};
@@ -171,6 +165,7 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
   std::vector<int> free_of(d.full_count, -1);
   // dofs of a turned (swept or drooped) tip: the nodes after the junction node, the tip
   // elements' mid nodes, the extra dofs
+  const bool turned_tip = Nt > 0 && (blade.tip.sweep_deg != 0.0 || blade.tip.anhedral_deg != 0.0);
   auto is_tip = [&](int i) {
     if (!turned_tip) return false;
     if (i < mid0) return i / kNodeDofs > Ns;

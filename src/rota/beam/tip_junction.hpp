@@ -17,17 +17,13 @@ struct JunctionGeometry {
   double beta_tip = 0.0;          // pretwist of the tip at its root
 };
 
-// in: junction node dofs [u, u', v, v', w, w', phi, g_eta, g_zeta, alpha] (blade frame); at a
-// turned tip u' is the tip's own axial strain at the joint, a dof of its own (the axial force,
-// and so the strain, jumps at a kink, where the straight part's tension is shared between the
-// tip's tension and shear); out: the same quantities for the tip element's inboard node (tip
-// frame). The tip's tangent (1 + u', v', w') points along the turned section normal, so its
-// slopes are exact at any rotation. The straight part's end triad is taken with that u' (exact at
-// zero sweep and anhedral, where u' is shared; at a kink an error of order of the strain jump
-// times the slope in the joint's rotation).
+// in: junction node dofs [u, u', v, v', w, w', phi, g_eta, g_zeta, alpha] (blade frame);
+// out: the same quantities for the tip element's inboard node (tip frame). The tangent
+// (1 + u', v', w') keeps its length (the axial strain is continuous through the joint) and
+// turns with the section, so the tip's slopes are exact at any rotation.
 template <typename T>
 std::array<T, kNodeDofs> junction_map(const std::array<T, kNodeDofs>& in, const JunctionGeometry& g) {
-  using std::atan2;
+  using std::atan2, std::sqrt;
   const Mat3<double>& Teb = g.tip_from_blade;
   std::array<T, kNodeDofs> out;
   const Vec3<T> ug{in[kU], in[kV], in[kW]};
@@ -40,9 +36,14 @@ std::array<T, kNodeDofs> junction_map(const std::array<T, kNodeDofs>& in, const 
   // tip deformed triad in tip components: T_ce(beta_L) T_eb Q^T T_eb^T
   const Mat3<double> CL = mul(pretwist_rotation(g.beta_tip), Teb);
   const Mat3<T> TdeL = mul(mul(to_scalar<T>(CL), transpose(Q)), to_scalar<T>(transpose(Teb)));
-  out[kUx] = in[kUx];
-  out[kVx] = (1.0 + in[kUx]) * TdeL[0][1] / TdeL[0][0];
-  out[kWx] = (1.0 + in[kUx]) * TdeL[0][2] / TdeL[0][0];
+  // the tip's tangent |a| e'_x: |a| - 1 and e'_x1 - 1 without cancellation (EA multiplies u')
+  const Vec3<T> a = tangent_curvilinear(in[kUx], in[kVx], in[kWx], 0.0);
+  const T L = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const T Lm1 = (in[kUx] * (2.0 + in[kUx]) + a[1] * a[1] + a[2] * a[2]) / (L + 1.0);
+  const T e1m1 = -(TdeL[0][1] * TdeL[0][1] + TdeL[0][2] * TdeL[0][2]) / (1.0 + TdeL[0][0]);
+  out[kUx] = Lm1 * TdeL[0][0] + e1m1;
+  out[kVx] = L * TdeL[0][1];
+  out[kWx] = L * TdeL[0][2];
   const Mat3<T> Tdc = mul(TdeL, to_scalar<T>(transpose(pretwist_rotation(g.beta_tip))));
   out[kPhi] = atan2(Tdc[1][2], Tdc[2][2]);
 

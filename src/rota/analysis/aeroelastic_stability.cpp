@@ -11,9 +11,7 @@
 #include "rota/core/blas_threads.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
-
-extern "C" void dgesv_(const int* n, const int* nrhs, double* a, const int* lda, int* ipiv, double* b, const int* ldb,
-                       int* info);
+#include "rota/core/lapack.hpp"
 
 namespace rota::analysis {
 namespace {

@@ -16,10 +16,7 @@
 #include "rota/core/blas_threads.hpp"
 #include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
-
-extern "C" void dsygvd_(const int* itype, const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
-                        double* b, const int* ldb, double* w, double* work, const int* lwork, int* iwork,
-                        const int* liwork, int* info);
+#include "rota/core/lapack.hpp"
 
 namespace rota::analysis {
 namespace {
@@ -51,14 +48,14 @@ int generalized_eigenpairs(const Eigen::MatrixXd& Ms, const Eigen::MatrixXd& Ks,
   double work_query = 0.0;
   single_threaded_blas();  // before the first BLAS call: results must not depend on the thread
   dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), &work_query, &lwork, &iwork_query,
-          &liwork, &info);
+          &liwork, &info, 1, 1);
   if (info != 0) return info;
   lwork = std::max(1, int(work_query));
   liwork = std::max(1, iwork_query);
   std::vector<double> work(lwork);
   std::vector<int> iwork(liwork);
   dsygvd_(&itype, "V", "L", &n, vectors.data(), &n, b.data(), &n, values.data(), work.data(), &lwork, iwork.data(),
-          &liwork, &info);
+          &liwork, &info, 1, 1);
   return info;
 }
 

@@ -1,15 +1,11 @@
 #include "rota/core/dense_eigen.hpp"
 
-#include "rota/core/blas_threads.hpp"
-
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-
-extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda, double* wr,
-                       double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr, double* work,
-                       const int* lwork, int* info);
+#include "rota/core/blas_threads.hpp"
+#include "rota/core/lapack.hpp"
 
 namespace rota {
 
@@ -31,11 +27,12 @@ NonsymmetricEigen nonsymmetric_eigen(const Eigen::MatrixXd& A, bool vectors, int
   // build was not, and gave results that differ from the serial ones on a fresh Debian 12 machine
   // (tests/unit/test_dense_eigen_threads.cpp)
   single_threaded_blas();
-  dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info);
+  dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, &query, &lwork, &info,
+         1, 1);
   lwork = std::max(1, int(query));
   if (work.size() < std::size_t(lwork)) work.resize(lwork);
   dgeev_("N", &jobvr, &n, a.data(), &n, wr.data(), wi.data(), nullptr, &one, vr.data(), &ldvr, work.data(), &lwork,
-         &info);
+         &info, 1, 1);
   if (info != 0) throw std::runtime_error("LAPACK dgeev failed (info = " + std::to_string(info) + ")");
   out.values.resize(n);
   for (int i = 0; i < n; ++i) out.values(i) = {wr[i], wi[i]};

@@ -1,0 +1,24 @@
+#pragma once
+// The LAPACK routines ROTA calls (Debian's OpenBLAS), with the gfortran
+// calling convention spelled out: every argument by address, and after the last one a hidden
+// length (size_t) per CHARACTER argument, in order. Callers pass 1 for each single-character
+// option. Leaving the lengths out is undefined behaviour: gfortran-compiled code may read them
+// (from the stack, when it passes the strings on in a sibling call).
+#include <cstddef>
+
+extern "C" {
+
+// A X = B by LU with partial pivoting (A overwritten by its factors, B by X).
+void dgesv_(const int* n, const int* nrhs, double* a, const int* lda, int* ipiv, double* b, const int* ldb, int* info);
+
+// The symmetric-definite generalized eigenproblem by divide and conquer (itype 1: A x = lambda B x).
+void dsygvd_(const int* itype, const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* b,
+             const int* ldb, double* w, double* work, const int* lwork, int* iwork, const int* liwork, int* info,
+             std::size_t jobz_len, std::size_t uplo_len);
+
+// Eigenvalues and left/right eigenvectors of a real nonsymmetric matrix.
+void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda, double* wr, double* wi,
+            double* vl, const int* ldvl, double* vr, const int* ldvr, double* work, const int* lwork, int* info,
+            std::size_t jobvl_len, std::size_t jobvr_len);
+
+}  // extern "C"

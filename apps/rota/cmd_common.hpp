@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rota/beam/blade_input.hpp"
+#include "rota/core/sha256.hpp"  // sha256_hex for the result headers
 #include "rota/io/blade_case.hpp"
 #include "rota/io/case_file.hpp"
 #include "rota/io/schema.hpp"
@@ -107,7 +108,5 @@ constexpr int kMaxSweepPoints = 10000;
 
 // The whole file, or InputError when it cannot be read.
 std::string read_file(const std::string& path);
-// SHA-256 of `data` as 64 lower-case hex digits (the input hash recorded in results).
-std::string sha256_hex(const std::string& data);
 
 }  // namespace rota::app

@@ -1,3 +1,13 @@
+// The hand-written band kernels are the default: on this code's matrices they beat LAPACK's
+// (Debian's OpenBLAS 0.3.21, AMD EPYC, one thread; bench/bench_band_solvers.cpp, CPU-time medians of
+// 5 repetitions) at n = 360, half-widths 22:
+//   band LU, measuring the band + factor + solve:  231 us against 242 us (dgbtrf/dgbtrs);
+//                                          n = 180:  92 us against 107 us;
+//   band Cholesky + the two triangular solves:      53 us against  82 us (dpbtrf + dtbsv), 1.6x;
+//   the two triangular solves of a Lanczos step:    11.5 us against 14.4 us (dtbsv), 1.25x.
+// Below a width of 64 (ku for dgbtrf, kd for dpbtrf: LAPACK's ilaenv) both run their unblocked
+// forms, a few BLAS calls per column on 22 x 44 blocks, whose overhead is not repaid. LAPACK's kernel stays
+// selectable (BandKernel::lapack): the tests check both against Eigen's dense factorizations.
 #include "rota/analysis/banded_solver.hpp"
 
 #include <algorithm>
@@ -10,6 +20,8 @@
 #include <tuple>
 
 #include "rota/beam/blade_element.hpp"
+#include "rota/core/blas_threads.hpp"
+#include "rota/core/lapack.hpp"
 
 namespace rota::analysis {
 
@@ -121,6 +133,14 @@ bool BandedLU::compute(const Eigen::MatrixXd& A) {
     for (int r = r0; r <= r1; ++r) ab_(kv + r - c, c) = A(order_[r], j);
   }
   pivot_.assign(n_, 0);
+  if (kernel_ == BandKernel::lapack) {
+    int info = 0;
+    single_threaded_blas();
+    dgbtrf_(&n_, &n_, &kl, &ku, ab_.data(), &ldab, pivot_.data(), &info);
+    if (info != 0) return false;  // info > 0: U(info, info) is exactly zero
+    singular_ = false;
+    return true;
+  }
   int ju = 0;  // last column touched by the row interchanges so far
   for (int j = 0; j < n_; ++j) {
     const int km = std::min(kl, n_ - 1 - j);
@@ -156,6 +176,14 @@ Eigen::VectorXd BandedLU::solve(const Eigen::VectorXd& b) const {
   if (singular_) {
     x.setConstant(std::numeric_limits<double>::quiet_NaN());
     return x;
+  }
+  if (kernel_ == BandKernel::lapack) {
+    const int ldab = 2 * kl_ + ku_ + 1, nrhs = 1;
+    int info = 0;
+    dgbtrs_("N", &n_, &kl_, &ku_, &nrhs, ab_.data(), &ldab, pivot_.data(), x.data(), &n_, &info, 1);
+    Eigen::VectorXd out(n_);
+    for (int p = 0; p < n_; ++p) out(order_[p]) = x(p);
+    return out;
   }
   // L: the row interchanges and unit lower factors, column by column
   for (int j = 0; j < n_; ++j) {
@@ -234,6 +262,13 @@ void SymmetricBand::multiply(const double* x, double* y) const {
 }
 
 bool SymmetricBand::factor() {
+  if (kernel_ == BandKernel::lapack) {
+    const int ldab = kd_ + 1;
+    int info = 0;
+    single_threaded_blas();
+    dpbtrf_("L", &n_, &kd_, ab_.data(), &ldab, &info, 1);
+    return info == 0;
+  }
   for (int j = 0; j < n_; ++j) {
     double* c = &ab_(0, j);
     if (!(c[0] > 0.0)) return false;
@@ -253,6 +288,11 @@ bool SymmetricBand::factor() {
 }
 
 void SymmetricBand::solve_lower(double* x) const {
+  if (kernel_ == BandKernel::lapack) {
+    const int ldab = kd_ + 1, inc = 1;
+    dtbsv_("L", "N", "N", &n_, &kd_, ab_.data(), &ldab, x, &inc, 1, 1, 1);
+    return;
+  }
   for (int j = 0; j < n_; ++j) {
     const double* c = &ab_(0, j);
     const double xj = x[j] / c[0];
@@ -263,6 +303,11 @@ void SymmetricBand::solve_lower(double* x) const {
 }
 
 void SymmetricBand::solve_upper(double* x) const {
+  if (kernel_ == BandKernel::lapack) {
+    const int ldab = kd_ + 1, inc = 1;
+    dtbsv_("L", "T", "N", &n_, &kd_, ab_.data(), &ldab, x, &inc, 1, 1, 1);
+    return;
+  }
   for (int j = n_ - 1; j >= 0; --j) {
     const double* c = &ab_(0, j);
     const int m = std::min(kd_, n_ - 1 - j);

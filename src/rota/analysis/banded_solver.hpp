@@ -17,6 +17,11 @@ namespace rota::analysis {
 // The free dofs ordered by the elements that hold them: position -> dof.
 std::vector<int> element_band_ordering(const beam::BladeModel& model);
 
+// Who factors a band: the loops below, or LAPACK's (dgbtrf/dgbtrs, dpbtrf with dtbsv) through
+// OpenBLAS. Same storage, same pivots; the results differ in the last bits only.
+enum class BandKernel { native, lapack };
+inline constexpr BandKernel kDefaultBandKernel = BandKernel::native;
+
 // Every nonzero of a dense matrix (as A.sparseView(0, 0)), skipping zero runs four at a time.
 Eigen::SparseMatrix<double> sparse_nonzeros(const Eigen::MatrixXd& A);
 
@@ -24,7 +29,8 @@ class BandedLU {
  public:
   BandedLU() = default;
   // `order`: position -> dof (a permutation of 0..n-1; empty: the identity).
-  explicit BandedLU(std::vector<int> order) : order_(std::move(order)) {}
+  explicit BandedLU(std::vector<int> order, BandKernel kernel = kDefaultBandKernel)
+      : order_(std::move(order)), kernel_(kernel) {}
 
   // Factors A (any square matrix; the dense LU when the banded factorization would cost more than
   // a third of it). False when the banded factorization meets a zero pivot (A singular; solve
@@ -38,11 +44,12 @@ class BandedLU {
 
  private:
   std::vector<int> order_;  // position -> dof
+  BandKernel kernel_ = kDefaultBandKernel;
   int n_ = 0, kl_ = 0, ku_ = 0;
   bool banded_ = false;
   bool singular_ = true;     // the banded factorization met a zero pivot (solve gives NaN)
   Eigen::MatrixXd ab_;        // band storage: A(i, j) at ab_(kl + ku + i - j, j), permuted order
-  std::vector<int> pivot_;    // row interchanges of the banded factorization
+  std::vector<int> pivot_;    // row interchanges of the banded factorization (LAPACK's: 1-based)
   Eigen::PartialPivLU<Eigen::MatrixXd> dense_;
 };
 
@@ -53,7 +60,8 @@ class SymmetricBand {
   // pos: dof -> position. The band half-width of the nonzeros of A (any pattern).
   static int half_width(const Eigen::SparseMatrix<double>& A, const std::vector<int>& pos);
 
-  SymmetricBand(int n, int kd) : n_(n), kd_(kd), ab_(Eigen::MatrixXd::Zero(kd + 1, n)) {}
+  SymmetricBand(int n, int kd, BandKernel kernel = kDefaultBandKernel)
+      : n_(n), kd_(kd), kernel_(kernel), ab_(Eigen::MatrixXd::Zero(kd + 1, n)) {}
   // += scale (A + A^T) / 2, A within the band in the order `pos`
   void add_symmetric_part(const Eigen::SparseMatrix<double>& A, double scale, const std::vector<int>& pos);
   int size() const { return n_; }
@@ -68,7 +76,8 @@ class SymmetricBand {
 
  private:
   int n_, kd_;
-  Eigen::MatrixXd ab_;
+  BandKernel kernel_;
+  Eigen::MatrixXd ab_;  // LAPACK's lower band storage (ldab = kd + 1)
 };
 
 }  // namespace rota::analysis

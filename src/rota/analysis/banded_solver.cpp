@@ -1,13 +1,14 @@
 // The hand-written band kernels are the default: on this code's matrices they beat LAPACK's
-// (Debian's OpenBLAS 0.3.21, AMD EPYC, one thread; bench/bench_band_solvers.cpp, CPU-time medians of
-// 5 repetitions) at n = 360, half-widths 22:
+// (Debian's OpenBLAS 0.3.21, AMD EPYC, one thread; bench/bench_band_solvers.cpp, CPU-time
+// medians of 5 repetitions) at n = 360, half-widths 22:
 //   band LU, measuring the band + factor + solve:  231 us against 242 us (dgbtrf/dgbtrs);
 //                                          n = 180:  92 us against 107 us;
 //   band Cholesky + the two triangular solves:      53 us against  82 us (dpbtrf + dtbsv), 1.6x;
 //   the two triangular solves of a Lanczos step:    11.5 us against 14.4 us (dtbsv), 1.25x.
 // Below a width of 64 (ku for dgbtrf, kd for dpbtrf: LAPACK's ilaenv) both run their unblocked
-// forms, a few BLAS calls per column on 22 x 44 blocks, whose overhead is not repaid. LAPACK's kernel stays
-// selectable (BandKernel::lapack): the tests check both against Eigen's dense factorizations.
+// forms, a few BLAS calls per column on 22 x 44 blocks, whose overhead is not repaid. LAPACK's
+// kernel stays selectable (BandKernel::lapack): the tests check both against Eigen's dense
+// factorizations.
 #include "rota/analysis/banded_solver.hpp"
 
 #include <algorithm>

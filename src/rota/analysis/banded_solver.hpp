@@ -18,7 +18,8 @@ namespace rota::analysis {
 std::vector<int> element_band_ordering(const beam::BladeModel& model);
 
 // Who factors a band: the loops below, or LAPACK's (dgbtrf/dgbtrs, dpbtrf with dtbsv) through
-// OpenBLAS. Same storage, same pivots; the results differ in the last bits only.
+// OpenBLAS. Same storage and pivoting rule (the first largest |entry|); the results differ in
+// the last bits only.
 enum class BandKernel { native, lapack };
 inline constexpr BandKernel kDefaultBandKernel = BandKernel::native;
 

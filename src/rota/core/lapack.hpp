@@ -1,9 +1,9 @@
 #pragma once
-// The LAPACK and BLAS routines ROTA calls (Debian's OpenBLAS), with the gfortran
-// calling convention spelled out: every argument by address, and after the last one a hidden
-// length (size_t) per CHARACTER argument, in order. Callers pass 1 for each single-character
-// option. Leaving the lengths out is undefined behaviour: gfortran-compiled code may read them
-// (from the stack, when it passes the strings on in a sibling call).
+// The LAPACK and BLAS routines ROTA calls (Debian's OpenBLAS), with the gfortran calling
+// convention spelled out: every argument by address, and after the last one a hidden length
+// (size_t) per CHARACTER argument, in order. Callers pass 1 for each single-character
+// option. Leaving the lengths out is undefined behaviour: a gfortran-compiled routine that passes
+// a string on in a tail call stores its length in stack space the C caller never reserved.
 #include <cstddef>
 
 extern "C" {

@@ -52,6 +52,19 @@ flight:
 solution: {modes: 5, harmonics: 4}
 )";
 
+// A small valid hover case (a uniform blade tuned to its frequencies, modal stability); tests
+// refer to its line numbers.
+inline const std::string kHover = R"(rota: 1
+units: SI
+rotor: {blades: 4, radius: 5.0, rpm: 300, root_offset: 0.25}
+blade:
+  elements: 6
+  uniform: {flap_per_rev: 1.12, lag_per_rev: 0.73, torsion_per_rev: 4.0, mass_per_length: 10}
+aero: {chord: 0.3, air_density: 1.225}
+hover: {collective_deg: 8}
+stability: {method: modal, modes: 6}
+)";
+
 // A command-line test with a scratch directory of its own (named after the fixture and the process,
 // removed afterwards) in which `rota` runs and the cases are written.
 class CliTest : public ::testing::Test {

@@ -14,16 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rota::test;
 
-const std::string kHoverCase = R"(rota: 1
-units: SI
-rotor: {blades: 4, radius: 5.0, rpm: 300, root_offset: 0.25}
-blade:
-  elements: 6
-  uniform: {flap_per_rev: 1.12, lag_per_rev: 0.73, torsion_per_rev: 4.0, mass_per_length: 10}
-aero: {chord: 0.3, air_density: 1.225}
-hover: {collective_deg: 8}
-stability: {method: modal, modes: 6}
-)";
 
 class ConvergenceCli : public CliTest {
  protected:
@@ -52,7 +42,7 @@ TEST_F(ConvergenceCli, StaticHoverAndTrimJsonCarryTheConvergenceBlock) {
   EXPECT_EQ(js["convergence"]["iterations"].get<int>(), js["iterations"].get<int>());
   EXPECT_DOUBLE_EQ(js["convergence"]["tolerance"].get<double>(), 1e-9);
 
-  const Output h = rota("hover " + write("hover.yaml", kHoverCase) + " --json --no-plots");
+  const Output h = rota("hover " + write("hover.yaml", kHover) + " --json --no-plots");
   ASSERT_EQ(h.code, 0) << h.err;
   expect_convergence_block(nlohmann::json::parse(h.out)["convergence"], "hover");
 

@@ -14,17 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rota::test;
 
-// A valid hover case; the line numbers below refer to it.
-const std::string kHover = R"(rota: 1
-units: SI
-rotor: {blades: 4, radius: 5.0, rpm: 300, root_offset: 0.25}
-blade:
-  elements: 6
-  uniform: {flap_per_rev: 1.12, lag_per_rev: 0.73, torsion_per_rev: 4.0, mass_per_length: 10}
-aero: {chord: 0.3, air_density: 1.225}
-hover: {collective_deg: 8}
-stability: {method: modal, modes: 6}
-)";
 
 class HoverCli : public CliTest {
  protected:

@@ -41,6 +41,13 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   double norm = R.norm();
 
   AxialCorrection axial(model);
+  // A rotating blade's first steps are dominated by its centrifugal stretch, which the damped line
+  // search with one axial correction a trial takes fastest; the large rotations of a non-rotating
+  // beam under large loads need the repeated corrections and the split load steps (measured: the
+  // hover benchmark's equilibrium 2-5 times slower with them, the 128-element elastica 3 times
+  // slower without them).
+  const bool rotating = model.omega() != 0.0;
+  const int sweeps = rotating ? 1 : kAxialSweeps;
   // A blade on a hinge has no bending stiffness at the hinge but that of its centrifugal tension,
   // and from rest (u = 0) it has no tension yet: a first Newton step would swing it by the whole
   // load over the centrifugal softening alone. So the tension is set up first, on the axial dofs
@@ -90,7 +97,7 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     for (int ls = 0; ls < 8; ++ls, step *= 0.5) {
       Eigen::VectorXd trial = q + step * dq;
       Eigen::VectorXd Rt = model.static_residual(trial);
-      axial.correct(model, trial, Rt, (1.0 - step) * axial.axial_part(R), 1, kAxialSweeps);
+      axial.correct(model, trial, Rt, (1.0 - step) * axial.axial_part(R), 1, sweeps);
       const double nt = Rt.norm();
       if (std::isfinite(nt) && nt < (1.0 - 1e-4 * step) * norm) {
         q = trial;
@@ -102,7 +109,7 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     }
     ++out.iterations;
     history.push_back(norm);
-    if (exact && accepted && step < kCutBelow && may_split) {
+    if (exact && accepted && step < kCutBelow && may_split && !rotating) {
       out.too_far = true;
       return out;
     }

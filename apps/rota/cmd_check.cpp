@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/io/blade_case.hpp"
 #include "rota/io/case_file.hpp"
 #include "rota/io/resolved_case.hpp"
@@ -19,7 +20,7 @@ int run_schema() {
 
 int run_check(const std::string& case_file) {
   const io::Case c = io::load_case(case_file);
-  std::cout << io::resolved_case_json(c).dump(2) << "\n";
+  std::cout << io::json_text(io::resolved_case_json(c)) << "\n";
   std::string blade;
   if (c.has_blade()) {
     const io::BladeSpec b = io::required_blade(c);

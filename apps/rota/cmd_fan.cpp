@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/analysis/fan_diagram.hpp"
 #include "rota/io/blade_output.hpp"
 #include "rota/io/plots.hpp"
@@ -100,11 +101,11 @@ int run_fan(const BladeOptions& o) {
   if (!o.json) print_fan(run, r);
   if (!o.out_dir.empty()) {
     io::write_fan_csv(dir, r);
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "fan");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/analysis/hover_analysis.hpp"
 #include "rota/io/hover_output.hpp"
 #include "rota/io/plots.hpp"
@@ -107,11 +108,11 @@ int run_hover(const BladeOptions& o) {
   if (!o.json) print_hover(run, h);
   if (!o.out_dir.empty()) {
     io::write_hover_csvs(dir, h);
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "hover");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/analysis/free_vibration.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/io/blade_output.hpp"
@@ -51,11 +52,11 @@ int run_modes(const BladeOptions& o) {
   if (!o.json) print_modes(run, r);
   if (!o.out_dir.empty()) {
     io::write_modes_csvs(dir, r);
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "modes");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/core/version.hpp"
 #include "rota/io/case_file.hpp"
 #include "rota/io/plots.hpp"
@@ -128,10 +129,10 @@ int run_section(const SectionOptions& o) {
                         {"wall_time_s", wall},
                         {"sections", sections}};
   if (!o.out_dir.empty()) {
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

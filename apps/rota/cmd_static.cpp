@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/io/blade_output.hpp"
@@ -53,11 +54,11 @@ int run_static(const BladeOptions& o) {
   if (!o.json) print_static(run, r);
   if (!o.out_dir.empty()) {
     io::write_static_csvs(dir, r);
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "static");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "progress.hpp"
 #include "rota/analysis/sweep.hpp"
 #include "rota/core/version.hpp"
@@ -165,7 +166,7 @@ void write_files(const Sweep& s, const std::vector<SweepPoint>& points, const st
   const std::filesystem::path dir = s.options.out_dir;
   std::filesystem::create_directories(dir);
   io::write_sweep_csv(dir, points, branches);
-  io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+  io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
   if (s.options.plots) io::draw_sweep_plots(dir);
   spdlog::info("results written to {}", dir.string());
 }
@@ -200,7 +201,7 @@ int run_sweep(const SweepOptions& o) {
   const io::Json doc = document(s, points, branches, seconds_since(t0));
   if (!o.json) print_table(s, points, branches);
   if (!o.out_dir.empty()) write_files(s, points, branches, doc);
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return report_failures(s, points) > 0 ? int(ExitCode::not_converged) : 0;
 }
 

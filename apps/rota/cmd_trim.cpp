@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "cmd_common.hpp"
+#include "rota/io/json_text.hpp"
 #include "progress.hpp"
 #include "rota/analysis/flight_sensitivity.hpp"
 #include "rota/analysis/floquet.hpp"
@@ -186,11 +187,11 @@ int run_flight(const FlightOptions& o, bool floquet) {
   if (!o.out_dir.empty()) {
     io::write_flight_csvs(dir, r, flp);
     if (sens) io::write_sensitivity_csv(dir, *sens);
-    io::write_file_atomic(dir / "result.json", doc.dump(2) + "\n");
+    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
     if (o.plots) io::draw_blade_plots(dir, "flight");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (o.json) std::cout << io::json_text(doc) << "\n";
   return 0;
 }
 

@@ -73,28 +73,40 @@ YAML::Node map_child(const Walk& w, const std::string& key) {
 }
 
 bool is_index(const std::string& s) {
-  return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// "0 to 4", or "none: the list is empty"
+std::string index_range(std::size_t size) {
+  return size == 0 ? std::string("none: the list is empty") : fmt::format("0 to {}", size - 1);
 }
 
 YAML::Node list_item(const Walk& w, const std::string& part) {
   const std::size_t size = w.node.size();
   if (is_index(part)) {
-    const std::size_t index = std::stoul(part);
-    if (index >= size) w.fail(fmt::format("{} is a list of {} items, numbered from 0", w.here(), size));
+    // too many digits for any list: out of range without converting
+    const std::size_t index = part.size() <= 18 ? std::stoull(part) : std::size_t(-1);
+    if (index >= size) {
+      w.fail(fmt::format("{} is a list of {} item{}, numbered from 0: index {} is out of range (valid indices: {})",
+                         w.here(), size, size == 1 ? "" : "s", part, index_range(size)));
+    }
     return w.node[index];
   }
-  // lists of named maps: the item whose `name` is `part`
+  // lists of named maps: the item whose `name` is `part` (const: looking `name` up never inserts it)
   std::vector<YAML::Node> named;
   for (const YAML::Node& item : w.node) {
-    if (item.IsMap() && item["name"].IsScalar() && item["name"].Scalar() == part) named.push_back(item);
+    if (!item.IsMap()) continue;
+    const YAML::Node name = item["name"];
+    if (name.IsDefined() && name.IsScalar() && name.Scalar() == part) named.push_back(item);
   }
   if (named.size() == 1) return named.front();
   if (named.empty()) {
-    w.fail(fmt::format("{} is a list of {} items: select one by its index, 0 to {}, or by its `name`; no item is "
+    w.fail(fmt::format("{} is a list of {} item{}: select one by its index ({}) or by its `name`; no item is "
                        "named `{}`",
-                       w.here(), size, size == 0 ? 0 : size - 1, part));
+                       w.here(), size, size == 1 ? "" : "s", index_range(size), part));
   }
-  w.fail(fmt::format("{} has {} items named `{}`; select one by its index", w.here(), named.size(), part));
+  w.fail(fmt::format("{} has {} items named `{}`; select one by its index ({})", w.here(), named.size(), part,
+                     index_range(size)));
 }
 
 // A number as the case file writes one: a plain (unquoted) finite decimal scalar.
@@ -166,11 +178,17 @@ std::vector<Term> terms(const std::string& spec, const std::string& file, const 
 std::vector<std::pair<YAML::Node, double>> find_parameter(const YAML::Node& root, const std::string& file,
                                                           const std::string& spec) {
   std::vector<std::pair<YAML::Node, double>> out;
-  for (const Term& t : terms(spec, file, root)) {
-    Walk w{root, "", file, t.path};
-    std::vector<YAML::Node> nodes;
-    find_numbers(w, split(w), 0, nodes);
-    for (YAML::Node& n : nodes) out.emplace_back(n, t.sign);
+  try {
+    for (const Term& t : terms(spec, file, root)) {
+      Walk w{root, "", file, t.path};
+      std::vector<YAML::Node> nodes;
+      find_numbers(w, split(w), 0, nodes);
+      for (YAML::Node& n : nodes) out.emplace_back(n, t.sign);
+    }
+  } catch (const YAML::Exception& e) {
+    // the walk checks every node before it uses it; should the YAML reader still refuse, say where
+    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 1, e.mark.column >= 0 ? e.mark.column + 1 : 1},
+                     spec + ": cannot follow this path through the case file (" + e.msg + ")");
   }
   return out;
 }

@@ -24,6 +24,7 @@ using section::Layup;
 using section::MaterialTable;
 
 constexpr std::size_t kMaxPliesPerLayup = 10000;  // guards against `repeat: 1000000000`
+constexpr int kMaxSectionElements = 200000;        // estimated before meshing (docs/case-reference.md)
 
 struct Entry {
   std::string name;
@@ -391,6 +392,148 @@ section::MeshDensity read_density(const Fields& f, bool user_mesh, int user_node
   return d;
 }
 
+// ---- mesh size, estimated before meshing ----
+// The counts follow the element size rules of section/build_*.cpp (automatic size along a wall:
+// twice its thickness; at least four elements along a wall; a rectangle: a tenth of its shorter side).
+
+// Element layers through the thickness of walls that share one grid (the union of their ply interfaces).
+double layers(const std::vector<const Layup*>& layups, int per_ply) {
+  std::vector<double> cuts;
+  for (const Layup* l : layups) {
+    const double t = thickness(*l);
+    double at = 0.0;
+    for (const section::Ply& p : *l) cuts.push_back(std::round((at += p.thickness) / t * 1e12));
+  }
+  std::sort(cuts.begin(), cuts.end());
+  return double(std::unique(cuts.begin(), cuts.end()) - cuts.begin()) * per_ply;
+}
+
+// Elements along a wall of `length` at element `size` (at least four, as the meshers do).
+double along(double length, double size) { return std::max(4.0, std::ceil(length / std::min(size, length / 4) - 1e-9)); }
+
+std::string unit_of_length(const std::string& units) { return units == "US" ? "in" : "m"; }
+
+void check_element_count(const Fields& f, const section::SectionSpec& spec, const std::string& units) {
+  const section::MeshDensity& d = spec.mesh;
+  const double limit = double(kMaxSectionElements);
+  const Fields m(f.node("mesh"), "mesh density", f.path("mesh"), f.file());
+  const bool sized = d.element_size > 0;
+  auto over = [&](double n) {
+    return fmt::format("would make about {:.3g} elements, more than the {} a section may have (the mesh must be "
+                       "factored in memory)", n, kMaxSectionElements);
+  };
+  // `element_size` given: the size that fits (the count varies as 1/size along walls, 1/size^2 in a solid)
+  auto fail_size = [&](double n, double power) {
+    m.fail("element_size", fmt::format("{:g} {}; expected at least about {:.3g} {}", d.element_size, over(n),
+                                       d.element_size * std::pow(n / limit, 1.0 / power), unit_of_length(units)));
+  };
+  // a length (width, height, radius) that sets the count along a wall at the automatic size 2 t
+  auto fail_length = [&](const char* key, double length, double t, double n, double n_along, const char* walls) {
+    f.fail(key, fmt::format("{:g} {}: the {} are about {:.3g} elements long at the automatic element size {:g} "
+                            "(twice the wall thickness {:g}); at most {} fit, a {} of at most about {:.3g} {} (is "
+                            "it in {}? `units: {}`)",
+                            length, over(n), walls, n_along, 2 * t, t, kMaxSectionElements, key,
+                            length * limit / n, unit_of_length(units), unit_of_length(units), units));
+  };
+  auto fail_thin = [&](const char* key, double t, double n) {
+    f.fail(key, fmt::format("are {:g} thick, so the automatic element size along them (twice the wall thickness) "
+                            "is {:g} and the section {}; walls this thin need at least about {:.3g} {} of "
+                            "thickness, or a larger `mesh.element_size`",
+                            t, 2 * t, over(n), t * n / limit, unit_of_length(units)));
+  };
+  auto fail_layers = [&](const char* key, double n_layers, double n) {
+    f.fail(key, fmt::format("{} element layers through the thickness ({} per ply) {}; use fewer plies or a "
+                            "smaller `mesh.elements_per_ply`",
+                            n_layers, d.elements_per_ply, over(n)));
+  };
+
+  if (const auto* b = std::get_if<section::BoxSpec>(&spec.geometry)) {
+    const double tt = thickness(b->top), tb = thickness(b->bottom), tl = thickness(b->left), tr = thickness(b->right);
+    const double eta = layers({&b->top, &b->bottom, &b->left, &b->right}, d.elements_per_ply);
+    const double wi = b->width - tl - tr, hi = b->height - tt - tb;
+    double web_layers = 0.0, n_webs = 0.0, t_web = 1e300;
+    for (const section::Web& w : b->webs) {
+      const double t = thickness(w.plies);
+      const double l = layers({&w.plies}, d.elements_per_ply);
+      web_layers += l;
+      n_webs += along(hi, sized ? d.element_size : 2 * t) * l;
+      t_web = std::min(t_web, t);
+    }
+    const double top = along(wi, sized ? d.element_size : 2 * tt) + along(wi, sized ? d.element_size : 2 * tb) +
+                       2 * web_layers;
+    const double side = along(hi, sized ? d.element_size : 2 * tl) + along(hi, sized ? d.element_size : 2 * tr);
+    const double n = (top + side) * eta + n_webs;
+    if (n <= limit) return;
+    if (eta * 16 > limit / 10) fail_layers("walls", eta, n);  // the layers alone take a tenth of the limit
+    if (sized) fail_size(n, 1.0);
+    if (n_webs > (top + side) * eta) {
+      if (t_web < 1e-3 * b->height) fail_thin("webs", t_web, n);
+      fail_length("height", b->height, t_web, n, n_webs / std::max(1.0, web_layers), "webs");
+    }
+    if (top >= side) {
+      const double t = std::min(tt, tb);
+      if (t < 1e-3 * b->height) fail_thin("walls", t, n);
+      fail_length("width", b->width, t, n, top / 2, "top and bottom walls");
+    }
+    const double t = std::min(tl, tr);
+    if (t < 1e-3 * b->width) fail_thin("walls", t, n);
+    fail_length("height", b->height, t, n, side / 2, "side walls");
+  }
+  if (const auto* r = std::get_if<section::RectangleSpec>(&spec.geometry)) {
+    if (d.divisions > 0) return;  // at most 1000 x 1000
+    const double size = sized ? d.element_size : std::min(r->width, r->height) / 10;
+    const double n2 = std::max(1.0, std::ceil(r->width / size - 1e-9)), n3 = std::max(1.0, std::ceil(r->height / size - 1e-9));
+    const double n = n2 * n3;
+    if (n <= limit) return;
+    if (sized) fail_size(n, 2.0);
+    const bool wide = r->width >= r->height;
+    const double longer = wide ? r->width : r->height;
+    f.fail(wide ? "width" : "height",
+           fmt::format("{:g} {}: the automatic element size is a tenth of the shorter side, {:g}, which makes {:.3g} "
+                       "elements along this side; at most {} fit, a {} of at most about {:.3g} {} (is it in {}? "
+                       "`units: {}`), or give `mesh.divisions`",
+                       longer, over(n), size, wide ? n2 : n3, kMaxSectionElements, wide ? "width" : "height",
+                       longer * limit / n, unit_of_length(units), unit_of_length(units), units));
+  }
+  if (const auto* t = std::get_if<section::TubeSpec>(&spec.geometry)) {
+    const double T = thickness(t->plies);
+    const double eta = layers({&t->plies}, d.elements_per_ply);
+    const double around =
+        sized ? std::max(8.0, std::ceil(2 * M_PI * (t->outer_radius - 0.5 * T) / d.element_size - 1e-9)) : 72.0;
+    const double n = around * eta;
+    if (n <= limit) return;
+    if (!sized || eta * 8 > limit / 10) fail_layers("plies", eta, n);
+    fail_size(n, 1.0);
+  }
+  if (const auto* c = std::get_if<section::ContourSpec>(&spec.geometry)) {
+    if (c->segments.empty()) return;
+    std::vector<const Layup*> all;
+    for (const auto& s : c->segments) all.push_back(&s.plies);
+    const double eta = layers(all, d.elements_per_ply);
+    const double T = thickness(c->segments.front().plies);
+    const double size = sized ? d.element_size : 2 * T;
+    double total_along = 0.0, length = 0.0;
+    for (const auto& s : c->segments) {
+      const bool arc = s.kind == section::ContourSegment::Kind::arc;
+      const double l = arc ? s.radius * std::abs(s.to_deg - s.from_deg) * M_PI / 180.0 : (s.to - s.from).norm();
+      double a = std::max(4.0, std::ceil(l / size - 1e-9));
+      if (arc) a = std::max(a, std::ceil(std::abs(s.to_deg - s.from_deg) / 15.0 - 1e-9));
+      total_along += a;
+      length += l;
+    }
+    const double n = total_along * eta;
+    if (n <= limit) return;
+    if (eta * 4 * double(c->segments.size()) > limit / 10) fail_layers("segments", eta, n);
+    if (sized) fail_size(n, 1.0);
+    if (T < 1e-6 * length) fail_thin("segments", T, n);
+    f.fail("segments", fmt::format("are {:g} {} long in all, which {}: they are about {:.3g} elements long at the "
+                                   "automatic element size {:g} (twice the wall thickness {:g}); at most {} fit, "
+                                   "about {:.3g} {} of contour (are the coordinates in {}? `units: {}`)",
+                                   length, unit_of_length(units), over(n), total_along, 2 * T, T, kMaxSectionElements,
+                                   length * limit / n, unit_of_length(units), unit_of_length(units), units));
+  }
+}
+
 // Largest dimension of a section (an estimate for contours: the bounding box of its segments).
 double extent(const std::variant<section::BoxSpec, section::RectangleSpec, section::TubeSpec,
                                  section::ContourSpec, section::MeshSpec>& g) {
@@ -477,6 +620,7 @@ void read_section(const Entry& e, Case& c) {
   const auto* mesh = std::get_if<section::MeshSpec>(&spec.geometry);
   spec.mesh = read_density(f, mesh != nullptr, mesh ? int(mesh->elements.front().nodes.size()) : 0,
                            extent(spec.geometry));
+  check_element_count(f, spec, c.units);
   c.references[spec.name] = read_reference(f);
   c.sections.push_back(std::move(spec));
 }

@@ -381,7 +381,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   if (s.modes.count > kMaxModes) modes.fail("count", fmt::format("is {}; at most {} allowed", s.modes.count, kMaxModes));
   s.modes.gyroscopic = modes.boolean("gyroscopic");
   s.aero = read_aero_specs(root, c.file, s.rotor.collective_deg);
-  s.flight = read_flight_specs(root, c.file, s.aero.aero.has_value());
+  s.flight = read_flight_specs(root, c.file, s.aero.aero.has_value(), s.rotor.blades);
   return s;
 }
 

@@ -9,6 +9,11 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// Sizes of the forward-flight solution, checked before anything is allocated: each azimuth of the
+// balance holds the blade's evaluation there, each Floquet sample a dense system matrix, and each
+// RK4 step of the monodromy one or two linearizations of the blade.
+constexpr int kMaxAzimuths = 10000, kMaxFloquetSamples = 10000, kMaxFloquetSteps = 100000;
+
 void read_offset(const Fields& f, double& x, double& z) {
   x = f.number("x");
   z = f.number("z");
@@ -58,7 +63,7 @@ rotor::FlightCondition read_flight(const Fields& f) {
 
 }  // namespace
 
-FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero) {
+FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero, int blades) {
   FlightSpecs s;
   if (root.has("flight")) {
     if (!has_aero) root.fail("flight", "needs the blade's `aero` (chord, air density, airfoil)");
@@ -78,11 +83,26 @@ FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool 
   if (o.azimuths != 0 && o.azimuths <= 2 * o.harmonics + 1)
     f.fail("azimuths", fmt::format("is {}; the balance of {} harmonics needs more than {} (or 0: automatic)",
                                    o.azimuths, o.harmonics, 2 * o.harmonics + 1));
+  if (o.azimuths > kMaxAzimuths)
+    f.fail("azimuths", fmt::format("is {}; at most {} allowed (each azimuth holds the blade's evaluation there; "
+                                   "0 chooses a multiple of the blade count >= max(24, 4 N_h + 4))",
+                                   o.azimuths, kMaxAzimuths));
+  if (o.azimuths != 0 && blades > 0 && o.azimuths % blades != 0)
+    f.fail("azimuths", fmt::format("is {}; it must be a multiple of the {} blades (the hub loads sum the blades "
+                                   "at equally spaced azimuths), or 0: automatic",
+                                   o.azimuths, blades));
   o.max_iterations = f.integer("max_iterations");
   o.continuation = f.boolean("continuation");
   s.floquet_steps = f.integer("floquet_steps");
+  if (s.floquet_steps > kMaxFloquetSteps)
+    f.fail("floquet_steps", fmt::format("is {}; at most {} RK4 steps per rev allowed (0: automatic)", s.floquet_steps,
+                                        kMaxFloquetSteps));
   s.floquet_samples = f.integer("floquet_samples");
   if (s.floquet_samples > 0 && s.floquet_samples < 3) f.fail("floquet_samples", "must be 0 or at least 3");
+  if (s.floquet_samples > kMaxFloquetSamples)
+    f.fail("floquet_samples", fmt::format("is {}; at most {} allowed (each sample holds a dense system matrix; 0 "
+                                          "linearizes the blade at every RK4 node instead)",
+                                          s.floquet_samples, kMaxFloquetSamples));
   return s;
 }
 

@@ -18,7 +18,8 @@ struct FlightSpecs {
   int floquet_samples = 24;                      // linearization azimuths (0: every RK4 node)
 };
 
-// `root` is the case map; `has_aero` whether the case has `aero` (forward flight needs it).
-FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero);
+// `root` is the case map; `has_aero` whether the case has `aero` (forward flight needs it); `blades`
+// the rotor's blade count (the balance azimuths are a multiple of it).
+FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero, int blades);
 
 }  // namespace rota::io

@@ -155,7 +155,11 @@ std::vector<RealMode> lanczos_modes(Op& op, double sigma, int keep) {
   std::vector<RealMode> out;
   Spectra::SymEigsSolver<Op> eigs(op, keep, std::min(n, 2 * keep + 10));
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
+  try {
+    eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
+  } catch (const std::runtime_error&) {
+    return out;  // Spectra's inner eigensolver failed (e.g. on a badly scaled operator): the dense path takes over
+  }
   if (eigs.info() == Spectra::CompInfo::Successful) {
     const Eigen::VectorXd lam = eigs.eigenvalues();  // descending
     const Eigen::MatrixXd Z = eigs.eigenvectors();

@@ -21,6 +21,22 @@ using beam::Matrix6;
 // Positions along the blade are compared within this fraction of the radius.
 constexpr double kLengthTolerance = 1e-6;
 
+// A mass per length this small against the axial stiffness leaves the blade without inertia (its
+// frequencies cannot be computed): an axial wave speed sqrt(EA / m) above 1e8 length units per
+// second, beyond every material in SI (m/s) and US (in/s) units alike.
+constexpr double kMaxWaveSpeedSquared = 1e16;
+
+// Empty when the mass per length `m` is usable with axial stiffness `EA`, else why not.
+std::string mass_problem(double EA, double m) {
+  if (!(m > 0)) return fmt::format("the mass per length is {:g}; it must be positive", m);
+  if (EA / m > kMaxWaveSpeedSquared)
+    return fmt::format("the mass per length {:g} is zero for practical purposes against the axial stiffness "
+                       "EA = {:g} (the axial wave speed sqrt(EA/m) would be {:.3g} length units per second, above "
+                       "the {:g} of any material); the blade would have no inertia",
+                       m, EA, std::sqrt(EA / m), std::sqrt(kMaxWaveSpeedSquared));
+  return "";
+}
+
 // ---- 6x6 matrices ----
 
 Matrix6 read_matrix(const Fields& st, const char* key) {
@@ -208,6 +224,7 @@ beam::EngineeringProperties read_properties(const Fields& p) {
   e.mass_centre = p.vec2("mass_centre");
   e.tension_centre = p.vec2("tension_centre");
   e.warping_stiffness = p.number("warping_stiffness");
+  if (const std::string why = mass_problem(e.EA, e.mass); !why.empty()) p.fail("mass", why);
   return e;
 }
 
@@ -249,6 +266,8 @@ StationSpec read_station(const Fields& st, const Case& c) {
     s.form = StationSpec::Form::matrices;
     s.stiffness = read_stiffness(st);
     s.mass_matrix = read_mass_matrix(st);
+    if (const std::string why = mass_problem(s.stiffness(0, 0), s.mass_matrix(0, 0)); !why.empty())
+      fail_entry(st, "mass_matrix", 0, 0, why);
   }
   return s;
 }
@@ -407,6 +426,11 @@ beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec) {
           spdlog::info("blade: analysing section {}", s.section);
           const section::SectionMesh mesh = section::build_section_mesh(*sec, c.materials);
           it = analysed.emplace(s.section, beam::from_section_result(section::analyze_section(mesh))).first;
+          const beam::BeamSection& b = it->second;
+          if (const std::string why = mass_problem(b.stiffness(0, 0), b.mass); !why.empty())
+            throw InputError(s.where, fmt::format("station at r = {:g}: section `{}`: {} (are its materials' `rho` "
+                                                  "given, in the case's units?)",
+                                                  s.r, s.section, why));
         }
         st.section = it->second;
         st.label = s.section;

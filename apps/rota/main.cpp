@@ -3,13 +3,19 @@
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <yaml-cpp/exceptions.h>
+
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "cmd_common.hpp"
 #include "sweep_analyses.hpp"
 #include "rota/core/blas_threads.hpp"
 #include "rota/core/error.hpp"
+#include "rota/core/resource_error.hpp"
 #include "rota/core/version.hpp"
 #include "rota/io/blade_case.hpp"
 #include "rota/io/reference.hpp"
@@ -190,6 +196,8 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_logger_mt("rota");
   logger->set_pattern("%l: %v");
   spdlog::set_default_logger(logger);
+  // Every exception ends here with a message in the program's words and the documented exit code;
+  // a library's own text only ever follows as the detail.
   try {
     return run(argc, argv);
   } catch (const rota::InputError& e) {
@@ -198,7 +206,30 @@ int main(int argc, char** argv) {
   } catch (const rota::ConvergenceError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return code(rota::ExitCode::not_converged);
-  } catch (const std::exception& e) {
+  } catch (const rota::ResourceError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return code(rota::ExitCode::other);
+  } catch (const YAML::Exception& e) {
+    // the case file is read through the schema, which reports every problem located; a value that
+    // still cannot be read is bad input all the same
+    std::cerr << "error: the case file has a value that cannot be read";
+    if (e.mark.line >= 0) std::cerr << " (line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ")";
+    std::cerr << ": YAML reader: " << e.msg << "\n";
+    return code(rota::ExitCode::bad_input);
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "error: internal error while writing a JSON result (JSON library: " << e.what() << ")\n";
+    return code(rota::ExitCode::other);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory: the analysis needs more memory than this machine has; use coarser "
+                 "section meshes or fewer modes, harmonics, azimuths or Floquet samples\n";
+    return code(rota::ExitCode::other);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "error: file system: " << e.what() << "\n";
+    return code(rota::ExitCode::other);
+  } catch (const std::logic_error& e) {  // a broken precondition: a fault of the program, not of the case
+    std::cerr << "error: internal error: " << e.what() << "\n";
+    return code(rota::ExitCode::other);
+  } catch (const std::exception& e) {  // the program's own run-time failures (an output not written, ...)
     std::cerr << "error: " << e.what() << "\n";
     return code(rota::ExitCode::other);
   } catch (...) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rota/core/error.hpp"
+#include "rota/core/resource_error.hpp"
 #include "rota/section/dof_ordering.hpp"
 
 namespace rota::section {
@@ -67,6 +68,9 @@ SaddleSolver::SaddleSolver(const SectionOperators& op, const SectionMesh& mesh, 
 
   const SparseMatrix E0 = pinned_stiffness(op.E, pins, kp);
   chol_ = std::make_unique<SparseCholesky>(E0, order);
+  if (chol_->out_of_memory())
+    throw ResourceError("section solver: out of memory factoring the warping stiffness of " + std::to_string(n_) +
+                        " unknowns; the section mesh is too fine for this machine (coarser `mesh` settings)");
   if (!chol_->ok())
     throw ConvergenceError(
         "section solver: the warping stiffness is singular; check that the mesh is one connected "

@@ -1,12 +1,14 @@
 #include "rota/section/sparse_cholesky.hpp"
 
 #include <dlfcn.h>
+#include <fmt/format.h>
 
 #include <mutex>
 #include <stdexcept>
 
 #include "rota/core/blas_lock.hpp"
 #include "rota/core/blas_threads.hpp"
+#include "rota/core/resource_error.hpp"
 
 namespace rota::section {
 
@@ -66,6 +68,7 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
   if (!order.empty() && order.size() != size_t(A.rows()))
     throw std::logic_error("SparseCholesky: ordering of the wrong size");
   cholmod_start(&common_);
+  common_.print = 0;  // failures are reported through ok() and out_of_memory(), not printed by CHOLMOD
   common_.supernodal = CHOLMOD_SUPERNODAL;
   common_.final_asis = 1;  // keep the supernodal LL^T that the solves use
   if (!order.empty()) {
@@ -73,6 +76,7 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
     common_.method[0].ordering = CHOLMOD_GIVEN;
   }
   factor_ = cholmod_analyze_p(&a, order.empty() ? nullptr : const_cast<int*>(order.data()), nullptr, 0, &common_);
+  out_of_memory_ = common_.status == CHOLMOD_OUT_OF_MEMORY || common_.status == CHOLMOD_TOO_LARGE;
   if (!factor_) return;
   {
     single_threaded_blas();
@@ -81,6 +85,7 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
     cholmod_factorize(&a, factor_, &common_);
   }
   // On failure CHOLMOD stops at the first column that is not positive definite: minor < n.
+  out_of_memory_ = common_.status == CHOLMOD_OUT_OF_MEMORY || common_.status == CHOLMOD_TOO_LARGE;
   ok_ = common_.status >= CHOLMOD_OK && factor_->minor == factor_->n;
 }
 
@@ -104,7 +109,14 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
     const std::lock_guard<std::mutex> lock(blas_lock());
     x = cholmod_solve(CHOLMOD_A, factor_, &bd, &common_);
   }
-  if (!x) throw std::runtime_error("SparseCholesky::solve: CHOLMOD failed");
+  if (!x) {
+    if (common_.status == CHOLMOD_OUT_OF_MEMORY || common_.status == CHOLMOD_TOO_LARGE)
+      throw ResourceError(fmt::format("section solver: out of memory in the sparse solve of {} unknowns; the "
+                                      "section mesh is too fine for this machine",
+                                      b.rows()));
+    throw std::runtime_error(fmt::format("section solver: the sparse triangular solve failed (status {})",
+                                         common_.status));
+  }
   Eigen::MatrixXd out = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), b.rows(), b.cols());
   cholmod_free_dense(&x, &common_);
   return out;

@@ -21,6 +21,8 @@ class SparseCholesky {
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   bool ok() const { return ok_; }
+  // The factorization (or its analysis) failed for want of memory, not for the matrix.
+  bool out_of_memory() const { return out_of_memory_; }
   // A^-1 b for all columns of b at once (one block forward and back substitution).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 
@@ -28,6 +30,7 @@ class SparseCholesky {
   mutable cholmod_common common_;  // CHOLMOD keeps its workspace here, solves included
   cholmod_factor* factor_ = nullptr;
   bool ok_ = false;
+  bool out_of_memory_ = false;
 };
 
 }  // namespace rota::section

@@ -10,6 +10,8 @@
 
 #include "rota/io/schema.hpp"
 
+#include "rota/io/json_text.hpp"
+
 namespace rota::io {
 namespace {
 
@@ -165,7 +167,11 @@ std::vector<ObjectSchema> build() {
                     "rectangle: elements per side, overriding element_size (at most 1000); 0: automatic")},
                "For `type: mesh` the elements are used as given: only `order` may be given and it "
                "must match the elements' node count. To keep meshes solvable, `element_size` must "
-               "be at least 1/2000 of the section's largest dimension."});
+               "be at least 1/2000 of the section's largest dimension, and a generated mesh has at most "
+               "200000 elements, estimated from the lengths before meshing (along a wall its length over the "
+               "element size, at least 4; through the thickness the plies times `elements_per_ply`): a length "
+               "typed in the wrong unit (`width: 100` in an SI case) or a wall 1e-9 thick is refused at the key "
+               "that drives the count, with the length that would fit."});
 
   s.push_back({"reference", "Optional key `reference` of every section: the point and axes about which the "
                "stiffness, compliance, classical stiffness and mass matrix are reported.",
@@ -356,6 +362,8 @@ std::vector<ObjectSchema> build() {
               T::list, "6 rows of 6 numbers")},
        "Exactly one of `section`, `properties`, or `stiffness` with `mass_matrix`. The stiffness "
        "must be symmetric and positive definite, the mass matrix symmetric with a positive mass. "
+       "The mass per length m must not be negligible against the axial stiffness EA: sqrt(EA/m), "
+       "the axial wave speed, below 1e8 [L/s] (a section's materials need their `rho`). "
        "Stations are sorted by r, strictly ascending, with at least one."});
   s.push_back(
       {"section properties",
@@ -531,7 +539,8 @@ std::vector<ObjectSchema> build() {
                {opt("modes", T::integer, 8, C::at_least_one, "rotating modes in vacuo in the basis"),
                 opt("harmonics", T::integer, 6, C::at_least_one, "harmonics N_h of the periodic response"),
                 opt("azimuths", T::integer, 0, C::non_negative,
-                    "sampling azimuths of the balance; 0: a multiple of the blade count >= max(24, 4 N_h + 4)"),
+                    "sampling azimuths of the balance, a multiple of the blade count, at most 10000; 0: a multiple of the "
+                    "blade count >= max(24, 4 N_h + 4)"),
                 one_of(opt("axial", T::string, "dofs", C::one_of,
                            "axial dofs as coordinates of their own (`dofs`) or only through the `modes`"),
                        {"dofs", "modes"}),
@@ -542,10 +551,10 @@ std::vector<ObjectSchema> build() {
                 opt("continuation", T::boolean, true, C::none,
                     "when the direct solution fails, step the advance ratio up from hover"),
                 opt("floquet_steps", T::integer, 0, C::non_negative,
-                    "RK4 steps per rev of the Floquet monodromy; 0: automatic"),
+                    "RK4 steps per rev of the Floquet monodromy, at most 100000; 0: automatic"),
                 opt("floquet_samples", T::integer, 24, C::non_negative,
                     "azimuths where the blade is linearized for Floquet, A(psi) interpolated between "
-                    "them (trigonometric); 0: at every RK4 node (slow, the reference)")},
+                    "them (trigonometric), at most 10000; 0: at every RK4 node (slow, the reference)")},
                ""});
   s.push_back({"modes", "Key `modes` of the case: the free-vibration analysis.",
                {opt("count", T::integer, 10, C::at_least_one,
@@ -621,7 +630,7 @@ std::string default_text(const Field& f) {
   if (!f.default_note.empty()) return f.default_note;
   if (!f.words.empty() && f.default_value.is_string()) return "`" + f.default_value.get<std::string>() + "`";
   if (f.default_value.is_string()) return "`\"" + f.default_value.get<std::string>() + "\"`";
-  return "`" + f.default_value.dump() + "`";
+  return "`" + json_text(f.default_value, -1) + "`";
 }
 
 }  // namespace

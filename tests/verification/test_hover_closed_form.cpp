@@ -193,6 +193,8 @@ TEST(HoverClosedForm, PrescribedInflowAtTheMomentumValueReproducesTheCoupledEqui
   EXPECT_DOUBLE_EQ(prescribed.inflow, coupled.inflow);
   EXPECT_NEAR(prescribed.thrust_coefficient, coupled.thrust_coefficient, 1e-7 * coupled.thrust_coefficient);
   EXPECT_NEAR(prescribed.equilibrium.tip.u3, coupled.equilibrium.tip.u3, 1e-7 * std::abs(coupled.equilibrium.tip.u3));
+  // the twist is small (1.5e-3 rad) and set by small moments: the equilibria's residual tolerance
+  // (1e-9 of the load scale) leaves it 1e-7 of itself apart (measured 1.0e-7)
   EXPECT_NEAR(prescribed.equilibrium.tip.twist, coupled.equilibrium.tip.twist,
-              1e-7 * std::abs(coupled.equilibrium.tip.twist) + 1e-12);
+              1e-6 * std::abs(coupled.equilibrium.tip.twist) + 1e-12);
 }

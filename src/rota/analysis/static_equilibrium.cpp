@@ -41,12 +41,13 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   double norm = R.norm();
 
   AxialCorrection axial(model);
-  // A rotating blade's first steps are dominated by its centrifugal stretch, which the damped line
-  // search with one axial correction a trial takes fastest; the large rotations of a non-rotating
-  // beam under large loads need the repeated corrections and the split load steps (measured: the
-  // hover benchmark's equilibrium 2-5 times slower with them, the 128-element elastica 3 times
-  // slower without them).
-  const bool rotating = model.omega() != 0.0;
+  // A hingeless rotating blade's first steps are dominated by its centrifugal stretch, which the
+  // damped line search with one axial correction a trial takes fastest; the large rotations of a
+  // non-rotating beam under large loads, and of a blade swinging on its hinge, need the repeated
+  // corrections and the split load steps (measured: the hover benchmark's equilibrium 2-5 times
+  // slower with them, the 128-element elastica 3 times slower without them, a near-rigid hinged
+  // blade not converging without them).
+  const bool rotating = model.omega() != 0.0 && model.input().blade.root.hingeless();
   const int sweeps = rotating ? 1 : kAxialSweeps;
   // A blade on a hinge has no bending stiffness at the hinge but that of its centrifugal tension,
   // and from rest (u = 0) it has no tension yet: a first Newton step would swing it by the whole

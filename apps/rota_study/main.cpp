@@ -1,5 +1,5 @@
 // rota_study: the parametric free-vibration studies of the two composite hingeless blades
-// (MODEL.md 11.5, cases H1 and H2; docs/studies.md). For each blade file
+// (NASA CR-4665, cases H1 and H2; docs/studies.md). For each blade file
 //   examples/composite_blade_single_cell.yaml, examples/composite_blade_two_cell.yaml
 // it reads the materials and the box section (io::load_case) and the rotor/blade numbers
 // (io::structural_case), builds the uniform blade in C++ through the section solver, and

@@ -502,7 +502,7 @@ std::vector<ObjectSchema> build() {
                 opt("structural_damping", T::number, 0.0, C::non_negative,
                     "modal: viscous structural damping of every mode, fraction of critical")},
                ""});
-  s.push_back({"flight", "Key `flight` of the case: steady level forward flight (MODEL.md 9.5).",
+  s.push_back({"flight", "Key `flight` of the case: steady level forward flight (NASA CR-4665).",
                {opt("advance_ratio", T::number, 0.3, C::non_negative, "mu = V cos(alpha_R) / (Omega R)"),
                 opt("weight_coefficient", T::number, 0.005, C::positive,
                     "C_W = W / (rho pi R^2 (Omega R)^2), propulsive trim"),

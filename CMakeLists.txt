@@ -19,6 +19,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+# NLopt: SLSQP, MMA and COBYLA for the structural optimization (src/rota/optimize). Debian installs
+# two NLoptConfig.cmake (cmake/nlopt for the C library, cmake/nlopt_cxx for the C++ build) and a
+# plain find_package(NLopt) takes the C one, without the NLopt::nlopt_cxx target: ask for the C++ one.
+find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 
 # CHOLMOD (SuiteSparse) factors the section solver's warping stiffness.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -32,7 +36,7 @@ file(GLOB_RECURSE ROTA_LIB_SOURCES CONFIGURE_DEPENDS src/rota/*.cpp)
 add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
 target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(rota_lib PUBLIC ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
+target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog NLopt::nlopt_cxx
                       ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(rota_lib PUBLIC ROTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -58,6 +58,16 @@ struct FlightOptions {
   int threads = 1;                          // analysis::set_flight_threads
 };
 
+// Options of `rota optimize`.
+struct OptimizeOptions {
+  std::string case_file;
+  bool json = false;
+  std::string out_dir;     // empty: the --resume directory, or no files
+  bool plots = true;
+  int threads = 1;         // the design variables' pieces of a gradient at once
+  std::string resume_dir;  // continue from DIR/checkpoint.json
+};
+
 // Each returns the process exit code; bad input throws rota::InputError.
 int run_schema();
 int run_check(const std::string& case_file);
@@ -68,7 +78,8 @@ int run_fan(const BladeOptions& options);
 int run_hover(const BladeOptions& options);
 int run_trim(const FlightOptions& options);
 int run_floquet(const FlightOptions& options);
-int run_sweep(const SweepOptions& options);  // 3 when any point failed, after writing everything
+int run_sweep(const SweepOptions& options);
+int run_optimize(const OptimizeOptions& options);  // 130 when interrupted (its checkpoint written)  // 3 when any point failed, after writing everything
 
 // A case file with its blade read and resolved into the structural model's input.
 struct BladeRun {

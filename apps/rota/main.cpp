@@ -161,6 +161,21 @@ int run(int argc, char** argv) {
   sweep->add_option("--threads", sw.threads, "points solved at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
 
+  rota::app::OptimizeOptions op;
+  bool optimize_no_plots = false;
+  CLI::App* optimize = app.add_subcommand(
+      "optimize", "structural optimization: the design of lowest vibratory hub loads under frequency and stability constraints");
+  optimize->add_option("CASE", op.case_file, "case file (YAML) with a blade, `aero`, `flight` and `optimization`")->required();
+  optimize->add_flag("--json", op.json, "print the result as one JSON document on stdout");
+  optimize->add_option("-o,--output", op.out_dir,
+                       "write result.json, history.csv, checkpoint.json (after every iteration) and plots here");
+  optimize->add_flag("--no-plots", optimize_no_plots, "with -o: do not draw the PNG plots");
+  optimize->add_option("--threads", op.threads, "threads for the design variables' pieces of each gradient (default 1)")
+      ->check(CLI::Range(1, 256));
+  optimize->add_option("--resume", op.resume_dir, "continue the run whose checkpoint.json is in DIR (and write there "
+                                                  "unless -o is given)")
+      ->type_name("DIR");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -179,6 +194,10 @@ int run(int argc, char** argv) {
   fl.plots = !flight_no_plots;
   if (app.got_subcommand("trim")) return rota::app::run_trim(fl);
   if (app.got_subcommand("floquet")) return rota::app::run_floquet(fl);
+  if (app.got_subcommand("optimize")) {
+    op.plots = !optimize_no_plots;
+    return rota::app::run_optimize(op);
+  }
   if (app.got_subcommand("sweep")) {
     sw.plots = !sweep_no_plots;
     return rota::app::run_sweep(sw);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "rota/core/error.hpp"
 
@@ -50,10 +51,20 @@ std::shared_ptr<rotor::ModalBlade> blade_on_own_basis(const DesignPoint& d, cons
   return std::make_shared<rotor::ModalBlade>(blade->model(), std::move(b));
 }
 
+// The outputs of a solution with its extra outputs (empty without them), stacked.
+struct StackedOutputs {
+  Eigen::VectorXd flight, extra;
+};
+using ExtraOutputs = std::function<Eigen::VectorXd(const ForwardFlightResult&)>;
+StackedOutputs stacked(const ForwardFlightResult& r, const ExtraOutputs& extra) {
+  return {flight_outputs(r).vector(), extra ? extra(r) : Eigen::VectorXd()};
+}
+
 // The outputs of the state (Y, u) of a blade: the forward-flight result filled there, so that the
 // outputs are computed exactly as solve_forward_flight computes them.
-FlightOutputs outputs_at(const std::shared_ptr<rotor::ModalBlade>& blade, const CoupledEquations& eq,
-                         const ForwardFlightResult& base, const Eigen::VectorXd& Y, const rotor::Controls& u) {
+StackedOutputs outputs_at(const std::shared_ptr<rotor::ModalBlade>& blade, const CoupledEquations& eq,
+                          const ForwardFlightResult& base, const Eigen::VectorXd& Y, const rotor::Controls& u,
+                          const ExtraOutputs& extra) {
   const CoupledEquations::State s = eq.evaluate(Y, u, false);
   ForwardFlightResult r;
   r.condition = eq.condition();
@@ -61,26 +72,30 @@ FlightOutputs outputs_at(const std::shared_ptr<rotor::ModalBlade>& blade, const 
   r.blade = blade;
   r.harmonics = base.harmonics, r.azimuths = base.azimuths;
   fill_flight_result(r, eq.balance(), Y, u, s.hb, s.in.flap_1c, s.in.flap_1s);
-  return flight_outputs(r);
+  return stacked(r, extra);
 }
 
 // The direct method: one Jacobian at the baseline, then per parameter dF/dp and the outputs'
 // directional differences, the blades of p +- h on their own bases (rebuild) or on the baseline's.
 class DirectSensitivity {
  public:
-  DirectSensitivity(const ForwardFlightResult& base, bool rebuild, const rotor::ModalBasisOptions& bo)
+  DirectSensitivity(const ForwardFlightResult& base, bool rebuild, const rotor::ModalBasisOptions& bo,
+                    ExtraOutputs extra)
       : base_(base),
         rebuild_(rebuild),
         basis_options_(bo),
         hb_(base.blade->modes(), base.harmonics, base.azimuths, base.blade->model().input().rotor.blades),
         blade_(*base.blade),
         eq_(blade_, base.condition, hb_),
-        Y_(hb_.stacked(base.response)) {
+        Y_(hb_.stacked(base.response)),
+        extra_(std::move(extra)) {
     CoupledEquations::State s = eq_.evaluate(Y_, base.controls, true);
     lu_.compute(eq_.jacobian(Y_, base.controls, s, true));
   }
 
-  FlightOutputs derivative(const DesignParameter& p, double h) const {
+  // d (flight outputs, extra outputs) / dp; const and on blades of its own: parameters may be
+  // differentiated on several threads at once.
+  StackedOutputs derivative(const DesignParameter& p, double h) const {
     const DesignPoint dp = p.at(p.value + h), dm = p.at(p.value - h);
     const auto bp = blade_for(dp), bm = blade_for(dm);
     const CoupledEquations ep(*bp, dp.flight, hb_), em(*bm, dm.flight, hb_);
@@ -90,9 +105,9 @@ class DirectSensitivity {
     // the total derivative of the outputs along the tangent (p, x(p))
     const int N = hb_.size();
     const Eigen::VectorXd t = eq_.trim_vector(u), dt = dx.tail(eq_.trim_size());
-    const FlightOutputs op = outputs_at(bp, ep, base_, Y_ + h * dx.head(N), ep.with_trim(u, t + h * dt));
-    const FlightOutputs om = outputs_at(bm, em, base_, Y_ - h * dx.head(N), em.with_trim(u, t - h * dt));
-    return FlightOutputs::from_vector((op.vector() - om.vector()) / (2 * h));
+    const StackedOutputs op = outputs_at(bp, ep, base_, Y_ + h * dx.head(N), ep.with_trim(u, t + h * dt), extra_);
+    const StackedOutputs om = outputs_at(bm, em, base_, Y_ - h * dx.head(N), em.with_trim(u, t - h * dt), extra_);
+    return {(op.flight - om.flight) / (2 * h), (op.extra - om.extra) / (2 * h)};
   }
 
  private:
@@ -106,6 +121,7 @@ class DirectSensitivity {
   mutable rotor::ModalBlade blade_;  // evaluations move its pitch and air
   CoupledEquations eq_;
   Eigen::VectorXd Y_;
+  ExtraOutputs extra_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
@@ -127,8 +143,8 @@ Eigen::VectorXd response_on(const rotor::ModalBasis& to, const ForwardFlightResu
 
 // The finite-difference methods: re-solves of the neighbouring designs warm-started from the
 // baseline's solution, on its basis or on their own.
-FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& base, const SensitivityOptions& o,
-                               Convergence& convergence) {
+StackedOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& base, const SensitivityOptions& o,
+                                Convergence& convergence) {
   ForwardFlightOptions fo = o.flight;
   fo.harmonics = base.harmonics, fo.azimuths = base.azimuths;
   fo.tolerance = o.resolve_tolerance;
@@ -140,7 +156,7 @@ FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& 
     const ForwardFlightResult r = solve_forward_flight_from(blade_on_basis(d, base), d.flight, fo,
                                                             hb.stacked(base.response), base.controls, base.rigid_start);
     convergence = r.convergence;
-    return flight_outputs(r);
+    return stacked(r, o.extra_outputs);
   }
   // rebuilt: the reference and the modes of the design itself, as solve_forward_flight builds them
   if (!d.structure.aero.enabled) throw ConvergenceError("forward flight needs the blade's aerodynamics (an `aero` block)");
@@ -151,7 +167,7 @@ FlightOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult& 
   const ForwardFlightResult r =
       solve_forward_flight_from(blade, d.flight, fo, response_on(blade->basis(), base, hb), base.controls, ref.rigid_start);
   convergence = r.convergence;
-  return flight_outputs(r);
+  return stacked(r, o.extra_outputs);
 }
 
 }  // namespace
@@ -227,33 +243,56 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
   FlightSensitivity out;
   out.method = o.method;
   out.baseline = flight_outputs(base);
+  if (o.extra_outputs && o.extra_at_baseline) out.extra_baseline = o.extra_outputs(base);
   out.convergence = base.convergence;
   std::unique_ptr<DirectSensitivity> direct;
   if (o.method == SensitivityMethod::direct || o.method == SensitivityMethod::direct_fixed_basis)
-    direct = std::make_unique<DirectSensitivity>(base, o.method == SensitivityMethod::direct, o.flight.basis);
+    direct = std::make_unique<DirectSensitivity>(base, o.method == SensitivityMethod::direct, o.flight.basis,
+                                                 o.extra_outputs);
   out.setup_seconds = seconds_since(t0);
-  for (const DesignParameter& p : params) {
+  out.parameters.resize(params.size());
+  auto differentiate = [&](std::size_t j) {
+    const DesignParameter& p = params[j];
     const auto t1 = std::chrono::steady_clock::now();
-    ParameterSensitivity ps;
+    ParameterSensitivity& ps = out.parameters[j];
     ps.name = p.name, ps.value = p.value;
+    StackedOutputs d;
     if (direct) {
       ps.step = difference_step(p);
-      ps.derivative = direct->derivative(p, ps.step);
+      d = direct->derivative(p, ps.step);
     } else {
       ps.step = o.resolve_step_factor * difference_step(p);
       Convergence cp, cm;
-      const Eigen::VectorXd fp = resolved_outputs(p.at(p.value + ps.step), base, o, cp).vector();
-      const Eigen::VectorXd fm = resolved_outputs(p.at(p.value - ps.step), base, o, cm).vector();
+      const StackedOutputs fp = resolved_outputs(p.at(p.value + ps.step), base, o, cp);
+      const StackedOutputs fm = resolved_outputs(p.at(p.value - ps.step), base, o, cm);
       ps.convergence = cp.residual / std::max(cp.tolerance, 1e-300) >= cm.residual / std::max(cm.tolerance, 1e-300) ? cp : cm;
-      ps.derivative = FlightOutputs::from_vector((fp - fm) / (2 * ps.step));
+      d = {(fp.flight - fm.flight) / (2 * ps.step), (fp.extra - fm.extra) / (2 * ps.step)};
     }
+    ps.derivative = FlightOutputs::from_vector(d.flight);
+    ps.extra = d.extra;
     ps.seconds = seconds_since(t1);
-    if (o.progress)
+  };
+  // each thread takes every T-th parameter; the first exception is rethrown after all joined
+  const int T = std::max(1, std::min<int>(o.threads, int(params.size())));
+  std::vector<std::exception_ptr> errors(T);
+  auto run = [&](int t) {
+    try {
+      for (std::size_t j = t; j < params.size(); j += T) differentiate(j);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < T; ++t) pool.emplace_back(run, t);
+  run(0);
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (o.progress)
+    for (const ParameterSensitivity& ps : out.parameters)
       o.progress(fmt::format("  sensitivity to {} ({}, step {:.3g}): d collective {:.4e} deg, d objective {:.4e}; {:.2f} s",
-                             p.name, sensitivity_method_name(o.method), ps.step,
+                             ps.name, sensitivity_method_name(o.method), ps.step,
                              ps.derivative.controls.collective / kDeg, ps.derivative.objective, ps.seconds));
-    out.parameters.push_back(std::move(ps));
-  }
   out.seconds = seconds_since(t0);
   return out;
 }

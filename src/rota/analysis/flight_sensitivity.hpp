@@ -83,12 +83,20 @@ struct SensitivityOptions {
   // a tolerance, not to round-off: a larger step keeps that error small against the change).
   double resolve_step_factor = 10.0;
   std::function<void(const std::string&)> progress;  // one line per parameter
+  // Further outputs of a solution (e.g. Floquet exponents, another hub-load harmonic), computed
+  // from the result filled at every state the method visits and differentiated with the others.
+  std::function<Eigen::VectorXd(const ForwardFlightResult&)> extra_outputs;
+  bool extra_at_baseline = true;  // false: FlightSensitivity::extra_baseline left empty (the caller has it)
+  // Parameters differentiated at once (each on its own thread, its own blades): the results do
+  // not depend on the count.
+  int threads = 1;
 };
 
 struct ParameterSensitivity {
   std::string name;
   double value = 0.0, step = 0.0;
   FlightOutputs derivative;  // d output / d parameter, per unit of the parameter
+  Eigen::VectorXd extra;     // d extra_outputs / d parameter (empty without extra_outputs)
   double seconds = 0.0;      // wall time of this parameter
   // finite-difference methods: the re-solve of the two that is further from its tolerance
   std::optional<Convergence> convergence;
@@ -97,6 +105,7 @@ struct ParameterSensitivity {
 struct FlightSensitivity {
   SensitivityMethod method = SensitivityMethod::direct;
   FlightOutputs baseline;
+  Eigen::VectorXd extra_baseline;  // extra_outputs of the baseline (empty without them)
   Convergence convergence;  // the baseline solution's
   std::vector<ParameterSensitivity> parameters;
   double setup_seconds = 0.0;  // direct: the Jacobian and its factors

@@ -361,7 +361,7 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   if (!c.root.IsMap()) return std::nullopt;
   const Fields root(c.root, "case", "", c.file);
   if (!root.has("blade")) {
-    for (const char* k : {"rotor", "loads", "modes", "aero", "hover", "stability", "flight", "solution"}) {
+    for (const char* k : {"rotor", "loads", "modes", "aero", "hover", "stability", "flight", "solution", "optimization"}) {
       if (root.has(k)) root.fail(k, "is given without a `blade`; it only applies to a blade");
     }
     return std::nullopt;

@@ -19,7 +19,9 @@ void read_offset(const Fields& f, double& x, double& z) {
   z = f.number("z");
 }
 
-rotor::FlightCondition read_flight(const Fields& f) {
+}  // namespace
+
+rotor::FlightCondition read_flight_condition(const Fields& f) {
   rotor::FlightCondition fc;
   fc.advance_ratio = f.number("advance_ratio");
   if (fc.advance_ratio > 1.0)
@@ -61,13 +63,11 @@ rotor::FlightCondition read_flight(const Fields& f) {
   return fc;
 }
 
-}  // namespace
-
 FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero, int blades) {
   FlightSpecs s;
   if (root.has("flight")) {
     if (!has_aero) root.fail("flight", "needs the blade's `aero` (chord, air density, airfoil)");
-    s.flight = read_flight(Fields(root.node("flight"), "flight", "flight", file));
+    s.flight = read_flight_condition(Fields(root.node("flight"), "flight", "flight", file));
   }
   const Fields f(root.node("solution"), "solution", "solution", file);
   analysis::ForwardFlightOptions& o = s.solution;

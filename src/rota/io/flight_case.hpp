@@ -18,6 +18,9 @@ struct FlightSpecs {
   int floquet_samples = 24;                      // linearization azimuths (0: every RK4 node)
 };
 
+// A `flight` map (its schema "flight") read into the condition.
+rotor::FlightCondition read_flight_condition(const Fields& flight);
+
 // `root` is the case map; `has_aero` whether the case has `aero` (forward flight needs it); `blades`
 // the rotor's blade count (the balance azimuths are a multiple of it).
 FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool has_aero, int blades);

@@ -72,4 +72,8 @@ bool draw_sweep_plots(const std::filesystem::path& dir) {
   return run_tool("plot_sweep.py", {dir.string()}, "the sweep");
 }
 
+bool draw_optimization_plots(const std::filesystem::path& dir) {
+  return run_tool("plot_optimization.py", {dir.string()}, "the optimization");
+}
+
 }  // namespace rota::io

@@ -25,4 +25,9 @@ bool draw_blade_plots(const std::filesystem::path& dir, const std::string& kind)
 // and writes the sweep plots (tools/plot_sweep.py lists them). A failure is a warning, as above.
 bool draw_sweep_plots(const std::filesystem::path& dir);
 
+// Runs `/usr/bin/python3 TOOLS/plot_optimization.py DIR`, which reads DIR/result.json and writes
+// DIR/history.png (objective and largest constraint by iteration), DIR/design.png (the design
+// variables by iteration) and DIR/hub_loads.png (each N_b/rev hub load, baseline beside optimum).
+bool draw_optimization_plots(const std::filesystem::path& dir);
+
 }  // namespace rota::io

@@ -114,10 +114,14 @@ std::vector<ObjectSchema> build() {
                       T::map, "flight"),
                 items(opt("solution", T::map, Json::object(), C::none,
                           "settings of the forward-flight solution; every key has a default"),
-                      T::map, "solution")},
+                      T::map, "solution"),
+                items(derived("optimization", T::map, "none", C::none,
+                              "the structural optimization of `rota optimize`: design variables, objective, "
+                              "constraints"),
+                      T::map, "optimization")},
                "A case needs `sections`, a `blade`, or both; `materials` is needed by the sections. "
                "`rotor` is required with `blade`; `rotor`, `loads`, `modes`, `aero`, `hover` and "
-               "`stability` need a `blade`; `hover`, `stability` and `flight` need `aero`."});
+               "`stability` need a `blade`; `hover`, `stability` and `flight` need `aero`; `optimization` needs `flight`."});
   s.push_back({"isotropic material", "A material with key `E` is isotropic.",
                {req("E", T::number, C::positive, "Young's modulus [F/L^2]"),
                 derived("nu", T::number, "from E and G: E/(2G) - 1", C::poisson,
@@ -555,6 +559,94 @@ std::vector<ObjectSchema> build() {
                 opt("floquet_samples", T::integer, 24, C::non_negative,
                     "azimuths where the blade is linearized for Floquet, A(psi) interpolated between "
                     "them (trigonometric), at most 10000; 0: at every RK4 node (slow, the reference)")},
+               ""});
+  s.push_back({"optimization", "Key `optimization` of the case: the blade design of lowest vibratory hub loads "
+               "in forward flight under frequency and stability constraints (`rota optimize`, docs/optimization.md).",
+               {items(req("design_variables", T::list, C::non_empty, "the numbers of the case the optimizer varies"),
+                      T::map, "design variable"),
+                items(req("objective", T::map, C::none, "the vibratory hub loads to minimize"), T::map, "objective"),
+                items(opt("constraints", T::list, Json::array(), C::none, "constraints on the design, each g <= 0"),
+                      T::map, "constraint"),
+                items(opt("optimizer", T::map, Json::object(), C::none, "the algorithm and its settings"), T::map,
+                      "optimizer")},
+               ""});
+  s.push_back({"design variable", "An item of `optimization.design_variables`.",
+               {req("name", T::string, C::non_empty, "the variable's name in the outputs (letters, digits, `_`, `-`)"),
+                req("path", T::string, C::non_empty,
+                    "the case number(s) it sets, as `rota sweep --param` (comma-separated, `-` for the opposite "
+                    "sign, `*` for every item)"),
+                req("lower", T::number, C::none, "lower bound [the number's unit]"),
+                req("upper", T::number, C::none, "upper bound"),
+                derived("initial", T::number, "the case's value", C::none, "the baseline value"),
+                derived("scale", T::number, "(upper - lower) / 10", C::positive,
+                        "the optimizer's unit of the variable (its steps and tolerance are relative to it)")},
+               "lower < upper, and lower <= initial <= upper."});
+  s.push_back({"objective", "Key `optimization.objective`: the N_b/rev (or another harmonic's) hub loads, "
+               "nondimensional, relative to the baseline design.",
+               {words(opt("hub_loads", T::map, "J1", C::none,
+                          "`J1`: |hub shears| / baseline; `J2`: (|shears| + |moments|) / baseline; or "
+                          "`{weights: {Fx: 1, ...}}`: sum w A^2 / baseline"),
+                      {"J1", "J2"}),
+                derived("harmonic", T::integer, "the blade count", C::at_least_one,
+                        "the harmonic of the rotor speed whose hub loads are minimized"),
+                items(opt("conditions", T::list, Json::array(), C::none,
+                          "flight conditions of a multi-point objective (default: the case's `flight` alone)"),
+                      T::map, "optimization condition")},
+               "With several conditions the objective is the weighted sum of each condition's measure over the "
+               "baseline's."});
+  s.push_back({"hub-load weights", "`hub_loads: {weights: ...}`: the weight of each nondimensional hub-load "
+               "amplitude A (fixed frame).",
+               {opt("Fx", T::number, 0.0, C::non_negative, "weight of the longitudinal shear"),
+                opt("Fy", T::number, 0.0, C::non_negative, "weight of the lateral shear"),
+                opt("Fz", T::number, 0.0, C::non_negative, "weight of the vertical shear"),
+                opt("Mx", T::number, 0.0, C::non_negative, "weight of the rolling moment"),
+                opt("My", T::number, 0.0, C::non_negative, "weight of the pitching moment"),
+                opt("Mz", T::number, 0.0, C::non_negative, "weight of the yawing moment")},
+               "At least one weight is positive."});
+  s.push_back({"optimization condition", "An item of `optimization.objective.conditions`.",
+               {req("flight", T::map, C::none,
+                    "keys of `flight` that replace the case's (e.g. `{advance_ratio: 0.2}`)"),
+                opt("weight", T::number, 1.0, C::positive, "the condition's weight in the objective")},
+               ""});
+  s.push_back({"constraint", "An item of `optimization.constraints`: one of the keys below.",
+               {items(derived("frequency", T::map, "none", C::none,
+                              "a rotating frequency in vacuo kept in a band"),
+                      T::map, "frequency constraint"),
+                items(derived("floquet", T::map, "none", C::none,
+                              "forward-flight stability at every condition (Floquet)"),
+                      T::map, "floquet constraint"),
+                items(derived("hover_stability", T::map, "none", C::none, "hover stability at a thrust"), T::map,
+                      "hover stability constraint")},
+               "Exactly one key per item."});
+  s.push_back({"frequency constraint", "`{frequency: ...}`: the mode is followed from design to design by its "
+               "shape (MAC with the baseline's mode of that label), not by its label.",
+               {req("mode", T::string, C::non_empty, "the mode's label at the baseline design: 1L, 1F, 2F, 1T, ..."),
+                derived("lower_per_rev", T::number, "none", C::positive, "lowest frequency allowed [/rev]"),
+                derived("upper_per_rev", T::number, "none", C::positive, "highest frequency allowed [/rev]")},
+               "At least one of the bounds; lower_per_rev < upper_per_rev."});
+  s.push_back({"floquet constraint", "`{floquet: ...}`: every retained mode damped, at every flight condition "
+               "(the envelope of the Floquet real parts, docs/optimization.md).",
+               {req("max_real_per_rev", T::number, C::none, "largest real part allowed [/rev]; e.g. -0.005")},
+               ""});
+  s.push_back({"hover stability constraint", "`{hover_stability: ...}`: the hover eigenvalues of the modes "
+               "the forward-flight basis retains, at a thrust.",
+               {req("ct_over_sigma", T::number, C::positive, "the thrust C_T / sigma (the collective trimmed to it)"),
+                req("max_real_per_rev", T::number, C::none, "largest real part allowed [/rev]")},
+               ""});
+  s.push_back({"optimizer", "Key `optimization.optimizer`.",
+               {one_of(opt("algorithm", T::string, "slsqp", C::one_of,
+                           "`slsqp`, `mma` (gradient-based, NLopt), `cobyla` (derivative-free, NLopt) or "
+                           "`move-limits` (sequential linear programming within move limits)"),
+                       {"slsqp", "mma", "cobyla", "move-limits"}),
+                opt("max_iterations", T::integer, 40, C::at_least_one,
+                    "iterations (NLopt: evaluations of the functions and gradients)"),
+                opt("tolerance", T::number, 1.0e-4, C::positive, "relative change of the objective that stops it"),
+                opt("move_limit", T::number, 0.2, C::positive, "move-limits: the largest step, a fraction of |x|"),
+                opt("move_floor", T::number, 2.0, C::positive,
+                    "move-limits: the move limit's absolute floor [the variable's unit], for variables near 0"),
+                opt("ks_rho", T::number, 200.0, C::positive,
+                    "stability envelope parameter [rev]: the envelope exceeds the largest real part by at most "
+                    "ln(modes) / ks_rho")},
                ""});
   s.push_back({"modes", "Key `modes` of the case: the free-vibration analysis.",
                {opt("count", T::integer, 10, C::at_least_one,

@@ -1,0 +1,70 @@
+// Timing of the structural optimization's pieces on the O1 case (examples/optimization/o1_j1.yaml:
+// the two-cell composite soft-in-plane blade at mu = 0.3, 8 modes + axial dofs, 8 harmonics,
+// Floquet with 24 coefficient samples), at a design off the symmetric baseline (Lambda_h = 10,
+// Lambda_v = -5, sweep 12, anhedral 4 deg):
+//  - evaluation/threads:T: one design evaluation with all gradients (4 variables; the objective,
+//    two frequency windows and the Floquet envelope), T threads for the variables' pieces.
+//    Counters: the split (analysis: trim + Floquet; sensitivities: the direct hub-load and
+//    Floquet derivatives; frequencies: their re-analyses).
+//  - value: the same design without gradients.
+// Targets: an evaluation with gradients under 1.5 s on one core; T = 2 at least 1.7 x faster.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "rota/io/blade_case.hpp"
+#include "rota/io/case_file.hpp"
+#include "rota/io/design_case.hpp"
+#include "rota/io/optimization_case.hpp"
+#include "rota/optimize/design_evaluation.hpp"
+
+namespace {
+
+using namespace rota;
+
+std::unique_ptr<optimize::DesignEvaluator> o1_evaluator(int threads) {
+  const std::string file = std::string(ROTA_SOURCE_DIR) + "/examples/optimization/o1_j1.yaml";
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  const io::Case c = io::parse_case(text, file);
+  io::OptimizationSpec spec = io::read_optimization(c, text, io::required_blade(c));
+  if (getenv("ROTA_BENCH_TRACE")) spec.problem.settings.flight.progress = [](const std::string& l) { fprintf(stderr, "%s\n", l.c_str()); };
+  optimize::DesignBuilder b = io::design_builder(text, file, spec.problem.variables);
+  return std::make_unique<optimize::DesignEvaluator>(std::move(spec.problem), std::move(b), threads);
+}
+
+Eigen::VectorXd off_baseline() {
+  Eigen::VectorXd x(4);
+  x << 10.0, -5.0, 12.0, 4.0;
+  return x;
+}
+
+void BM_evaluation(benchmark::State& state) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto ev = o1_evaluator(int(state.range(0)));
+  optimize::DesignReport r;
+  for (auto _ : state) {
+    r = ev->evaluate(off_baseline(), true);
+    if (!r.ok) state.SkipWithError(r.failure.c_str());
+  }
+  state.counters["analysis_s"] = r.analysis_seconds;
+  state.counters["sensitivities_s"] = r.sensitivity_seconds;
+  state.counters["frequencies_s"] = r.frequency_seconds;
+}
+BENCHMARK(BM_evaluation)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+void BM_value(benchmark::State& state) {
+  spdlog::set_level(spdlog::level::warn);
+  const auto ev = o1_evaluator(1);
+  for (auto _ : state) benchmark::DoNotOptimize(ev->evaluate(off_baseline(), false));
+}
+BENCHMARK(BM_value)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

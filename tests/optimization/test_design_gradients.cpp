@@ -67,6 +67,38 @@ Eigen::VectorXd off_baseline() {
 
 }  // namespace
 
+// A multi-point J2 (two advance ratios, weighted) with the hover stability envelope, on the
+// swept-tip blade of the command-line tests, by its tip sweep and anhedral.
+TEST(DesignGradients, MultiPointJ2AndHoverStabilityMatchReanalyses) {
+  std::string text = test::read_text(std::string(ROTA_TEST_DATA) + "/optimization/swept_tip_blade.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto pos = text.find(from);
+    if (pos == std::string::npos) throw std::logic_error("test text lacks: " + from);
+    text.replace(pos, from.size(), to);
+  };
+  replace("objective: {hub_loads: J1}",
+          "objective:\n    hub_loads: J2\n    conditions:\n      - {flight: {advance_ratio: 0.3}, weight: 1.0}\n"
+          "      - {flight: {advance_ratio: 0.2}, weight: 0.5}");
+  replace("    - {floquet: {max_real_per_rev: -0.005}}",
+          "    - {floquet: {max_real_per_rev: -0.005}}\n    - {hover_stability: {ct_over_sigma: 0.07, max_real_per_rev: -0.005}}");
+  const auto ev = test::design_evaluator(text, "swept_tip_blade.yaml", 2);
+  ASSERT_EQ(ev->constraint_count(), 4);  // 1T window, Floquet at each condition, hover
+  Eigen::VectorXd x(2);
+  x << 12.0, 4.0;
+  expect_gradients(*ev, x, 1e-3);
+}
+
+// A weighted hub-load objective (shears and the pitching moment) at the same design.
+TEST(DesignGradients, WeightedHubLoadsMatchReanalyses) {
+  std::string text = test::read_text(std::string(ROTA_TEST_DATA) + "/optimization/swept_tip_blade.yaml");
+  const std::string from = "objective: {hub_loads: J1}";
+  text.replace(text.find(from), from.size(), "objective: {hub_loads: {weights: {Fx: 1, Fy: 1, Fz: 2, My: 4}}}");
+  const auto ev = test::design_evaluator(text, "swept_tip_blade.yaml", 2);
+  Eigen::VectorXd x(2);
+  x << 12.0, 4.0;
+  expect_gradients(*ev, x, 1e-3);
+}
+
 // J1, the frequencies and the Floquet envelope.
 TEST(DesignGradients, J1FrequenciesAndFloquetMatchReanalyses) {
   const auto ev = test::design_evaluator(design_case("J1"), "o1_j1.yaml", 2);

@@ -33,7 +33,6 @@ std::unique_ptr<optimize::DesignEvaluator> o1_evaluator(int threads) {
   const std::string text = s.str();
   const io::Case c = io::parse_case(text, file);
   io::OptimizationSpec spec = io::read_optimization(c, text, io::required_blade(c));
-  if (getenv("ROTA_BENCH_TRACE")) spec.problem.settings.flight.progress = [](const std::string& l) { fprintf(stderr, "%s\n", l.c_str()); };
   optimize::DesignBuilder b = io::design_builder(text, file, spec.problem.variables);
   return std::make_unique<optimize::DesignEvaluator>(std::move(spec.problem), std::move(b), threads);
 }
@@ -48,8 +47,12 @@ void BM_evaluation(benchmark::State& state) {
   spdlog::set_level(spdlog::level::warn);
   const auto ev = o1_evaluator(int(state.range(0)));
   optimize::DesignReport r;
+  int k = 0;
   for (auto _ : state) {
-    r = ev->evaluate(off_baseline(), true);
+    // a design not evaluated before (the evaluator keeps the last one's analyses)
+    Eigen::VectorXd x = off_baseline();
+    x(0) += 0.01 * ++k;
+    r = ev->evaluate(x, true);
     if (!r.ok) state.SkipWithError(r.failure.c_str());
   }
   state.counters["analysis_s"] = r.analysis_seconds;
@@ -61,7 +64,12 @@ BENCHMARK(BM_evaluation)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kM
 void BM_value(benchmark::State& state) {
   spdlog::set_level(spdlog::level::warn);
   const auto ev = o1_evaluator(1);
-  for (auto _ : state) benchmark::DoNotOptimize(ev->evaluate(off_baseline(), false));
+  int k = 0;
+  for (auto _ : state) {
+    Eigen::VectorXd x = off_baseline();
+    x(0) += 0.01 * ++k;
+    benchmark::DoNotOptimize(ev->evaluate(x, false));
+  }
 }
 BENCHMARK(BM_value)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 

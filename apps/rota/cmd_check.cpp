@@ -8,6 +8,7 @@
 #include "rota/io/json_text.hpp"
 #include "rota/io/blade_case.hpp"
 #include "rota/io/case_file.hpp"
+#include "rota/io/optimization_case.hpp"
 #include "rota/io/resolved_case.hpp"
 #include "rota/io/schema.hpp"
 
@@ -25,6 +26,12 @@ int run_check(const std::string& case_file) {
   if (c.has_blade()) {
     const io::BladeSpec b = io::required_blade(c);
     blade = b.uniform ? ", a uniform blade" : fmt::format(", a blade of {} station{}", b.stations.size(), b.stations.size() == 1 ? "" : "s");
+    if (c.root["optimization"].IsDefined()) {
+      const io::OptimizationSpec o = io::read_optimization(c, read_file(case_file), b);
+      blade += fmt::format(", an optimization of {} variables and {} constraints", o.problem.variables.size(),
+                           o.problem.constraints.frequencies.size() + (o.problem.constraints.floquet ? 1 : 0) +
+                               (o.problem.constraints.hover ? 1 : 0));
+    }
   }
   spdlog::info("{}: valid ({} materials, {} sections{})", case_file, c.materials.size(), c.sections.size(), blade);
   return 0;

@@ -1,5 +1,6 @@
 // The `rota` program: subcommands over the ROTA library. Exit codes (docs/user-guide.md):
-// 0 success, 2 bad input or usage, 3 a solver did not converge, 1 anything else.
+// 0 success, 2 bad input or usage, 3 a solver did not converge, 130 `optimize` interrupted (its
+// checkpoint written), 1 anything else.
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 

@@ -170,20 +170,44 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
     y(i) += h;
     return y;
   };
+  std::shared_ptr<const Solved> cached;
+  {
+    const std::lock_guard<std::mutex> lock(cache_mutex_);
+    if (last_ && last_->x.size() == x.size() && last_->x == x) cached = last_;
+  }
+  auto solved = std::make_shared<Solved>();
+  solved->x = x;
   try {
     // forward flight at every condition: hub loads, Floquet, their sensitivities
     for (std::size_t c = 0; c < p.conditions.size(); ++c) {
       const FlightPoint& fp = p.conditions[c];
       const auto t0 = std::chrono::steady_clock::now();
-      const analysis::DesignPoint d = point(x, fp.flight);
-      const analysis::ForwardFlightResult r = analysis::solve_forward_flight(d.structure, d.flight, p.settings.flight);
-      if (int(r.hub.harmonics.size()) < harmonic_)
-        throw std::invalid_argument(fmt::format("the objective's harmonic {}/rev is above the {}/rev the solution's "
-                                                "azimuths resolve", harmonic_, r.hub.harmonics.size()));
-      analysis::FloquetOptions fo = p.settings.floquet;
-      analysis::FloquetResult fl;
       const bool floquet = p.constraints.floquet.has_value();
-      const Eigen::VectorXd e = flight_extras(r, harmonic_, floquet ? &fo : nullptr, p.ks_rho, &fl);
+      SolvedCondition sc;
+      if (cached) {
+        sc = cached->conditions[c];
+      } else {
+        const analysis::DesignPoint d = point(x, fp.flight);
+        auto r = std::make_shared<analysis::ForwardFlightResult>(
+            analysis::solve_forward_flight(d.structure, d.flight, p.settings.flight));
+        if (int(r->hub.harmonics.size()) < harmonic_)
+          throw std::invalid_argument(fmt::format("the objective's harmonic {}/rev is above the {}/rev the solution's "
+                                                  "azimuths resolve", harmonic_, r->hub.harmonics.size()));
+        analysis::FloquetOptions fo = p.settings.floquet;
+        analysis::FloquetResult fl;
+        sc.extras = flight_extras(*r, harmonic_, floquet ? &fo : nullptr, p.ks_rho, &fl);
+        if (floquet) {
+          sc.floquet_steps = fl.steps_per_rev;
+          sc.least_damped_real = fl.exponents.front().s.real();
+          sc.least_damped_label = fl.exponents.front().label;
+        }
+        sc.flight = std::move(r);
+      }
+      solved->conditions.push_back(sc);
+      const analysis::ForwardFlightResult& r = *sc.flight;
+      const Eigen::VectorXd& e = sc.extras;
+      analysis::FloquetOptions fo = p.settings.floquet;
+      fo.steps_per_rev = sc.floquet_steps;  // the neighbours on the design's RK4 grid: a smooth difference
       ConditionResult cr;
       cr.weight = fp.weight;
       cr.advance_ratio = fp.flight.advance_ratio;
@@ -193,9 +217,8 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       cr.measure = measure(p.objective, cr.cosine, cr.sine, &gc, &gs);
       if (floquet) {
         cr.envelope = e(12);
-        cr.least_damped_real = fl.exponents.front().s.real();
-        cr.least_damped_label = fl.exponents.front().label;
-        fo.steps_per_rev = fl.steps_per_rev;  // the neighbours on the same RK4 grid: a smooth difference
+        cr.least_damped_real = sc.least_damped_real;
+        cr.least_damped_label = sc.least_damped_label;
       }
       rep.analysis_seconds += seconds_since(t0);
       if (gradient) {
@@ -255,7 +278,8 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
         }
         return out;
       };
-      rep.frequencies = frequencies(x);
+      rep.frequencies = cached ? cached->frequencies : frequencies(x);
+      solved->frequencies = rep.frequencies;
       if (gradient) {
         parallel_for(n, threads_, [&](int i) {
           const double h = step(i, kReanalysisStep);
@@ -284,9 +308,14 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
         if (least) *least = *std::max_element(re.begin(), re.end());
         return ks_envelope(re, p.ks_rho);
       };
-      double least = 0.0;
-      rep.hover_envelope = hover(x, &least);
-      rep.hover_least_damped = least;
+      if (cached) {
+        rep.hover_envelope = cached->hover_envelope, rep.hover_least_damped = cached->hover_least_damped;
+      } else {
+        double least = 0.0;
+        rep.hover_envelope = hover(x, &least);
+        rep.hover_least_damped = least;
+      }
+      solved->hover_envelope = rep.hover_envelope, solved->hover_least_damped = rep.hover_least_damped;
       if (gradient) {
         parallel_for(n, threads_, [&](int i) {
           const double h = step(i, kReanalysisStep);
@@ -305,6 +334,10 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
     return rep;
   }
   rep.ok = true;
+  {
+    const std::lock_guard<std::mutex> lock(cache_mutex_);
+    last_ = solved;
+  }
 
   // the constraints, g <= 0, in the order of constraint_names()
   const int m = int(constraint_names_.size());

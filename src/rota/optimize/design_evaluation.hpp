@@ -10,6 +10,8 @@
 //     re-analysed, equilibrium re-solved); each costs a few tens of milliseconds.
 // The variables' pieces run on `threads` threads; the results do not depend on the count.
 #include <Eigen/Dense>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -91,6 +93,21 @@ class DesignEvaluator {
   const std::vector<std::string>& constraint_names() const { return constraint_names_; }
 
  private:
+  // The analyses of the last design evaluated: an optimizer often asks for the gradient at the
+  // design it has just evaluated (a line search's accepted point), which then needs no new trim.
+  struct SolvedCondition {
+    std::shared_ptr<const analysis::ForwardFlightResult> flight;
+    Eigen::VectorXd extras;  // the hub-load harmonic and the Floquet envelope (flight_extras)
+    int floquet_steps = 0;
+    double least_damped_real = 0.0;
+    std::string least_damped_label;
+  };
+  struct Solved {
+    Eigen::VectorXd x;
+    std::vector<SolvedCondition> conditions;
+    std::vector<TrackedFrequency> frequencies;
+    std::optional<double> hover_envelope, hover_least_damped;
+  };
   DesignReport analyse(const Eigen::VectorXd& x, bool gradient) const;
 
   BladeDesignProblem problem_;
@@ -102,6 +119,8 @@ class DesignEvaluator {
   double hover_band_ = 0.0;  // per rev: hover eigenvalues above it are not the retained modes
   std::vector<std::string> constraint_names_;
   DesignReport baseline_;
+  mutable std::mutex cache_mutex_;
+  mutable std::shared_ptr<const Solved> last_;
 };
 
 }  // namespace rota::optimize

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
-#include <thread>
 
 #include "rota/core/error.hpp"
+#include "rota/core/parallel_for.hpp"
 
 namespace rota::analysis {
 namespace {
@@ -272,22 +272,7 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
     ps.extra = d.extra;
     ps.seconds = seconds_since(t1);
   };
-  // each thread takes every T-th parameter; the first exception is rethrown after all joined
-  const int T = std::max(1, std::min<int>(o.threads, int(params.size())));
-  std::vector<std::exception_ptr> errors(T);
-  auto run = [&](int t) {
-    try {
-      for (std::size_t j = t; j < params.size(); j += T) differentiate(j);
-    } catch (...) {
-      errors[t] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < T; ++t) pool.emplace_back(run, t);
-  run(0);
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallel_for(int(params.size()), o.threads, [&](int j) { differentiate(std::size_t(j)); });
   if (o.progress)
     for (const ParameterSensitivity& ps : out.parameters)
       o.progress(fmt::format("  sensitivity to {} ({}, step {:.3g}): d collective {:.4e} deg, d objective {:.4e}; {:.2f} s",

@@ -8,7 +8,7 @@
 
 #include "rota/analysis/hover_analysis.hpp"
 #include "rota/core/error.hpp"
-#include "rota/optimize/parallel_for.hpp"
+#include "rota/core/parallel_for.hpp"
 #include "rota/optimize/stability_envelope.hpp"
 
 namespace rota::optimize {

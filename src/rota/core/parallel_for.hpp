@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace rota::optimize {
+namespace rota {
 
 template <typename F>
 void parallel_for(int n, int threads, F&& f) {
@@ -28,4 +28,4 @@ void parallel_for(int n, int threads, F&& f) {
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace rota::optimize
+}  // namespace rota

@@ -37,7 +37,7 @@ class InputLimits : public CliTest {
                       const std::string& fragment) {
     EXPECT_EQ(o.code, 2) << o.err;
     const std::string prefix = "error: " + (dir_ / (name + ".yaml")).string() + ":";
-    // the error line (log lines such as `info: blade: analysing section bar` may come first)
+    // the error line (log lines such as `info: blade: section bar analysed` may come first)
     const auto at_pos = o.err.find(prefix);
     ASSERT_NE(at_pos, std::string::npos) << o.err;
     ASSERT_TRUE(at_pos == 0 || o.err[at_pos - 1] == '\n') << o.err;

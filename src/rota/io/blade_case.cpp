@@ -10,6 +10,7 @@
 
 #include "rota/beam/section_link.hpp"
 #include "rota/io/schema.hpp"
+#include "rota/io/section_cache.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
 
@@ -423,9 +424,10 @@ beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec) {
         if (it == analysed.end()) {
           const section::SectionSpec* sec = c.find_section(s.section);
           if (!sec) throw InputError(s.where, "undefined section `" + s.section + "`");
-          spdlog::info("blade: analysing section {}", s.section);
           const section::SectionMesh mesh = section::build_section_mesh(*sec, c.materials);
-          it = analysed.emplace(s.section, beam::from_section_result(section::analyze_section(mesh))).first;
+          bool cached = false;
+          it = analysed.emplace(s.section, analysed_section(mesh, &cached)).first;
+          spdlog::info("blade: section {} {}", s.section, cached ? "(analysed before, unchanged)" : "analysed");
           const beam::BeamSection& b = it->second;
           if (const std::string why = mass_problem(b.stiffness(0, 0), b.mass); !why.empty())
             throw InputError(s.where, fmt::format("station at r = {:g}: section `{}`: {} (are its materials' `rho` "

@@ -67,6 +67,18 @@ Eigen::VectorXd flight_extras(const analysis::ForwardFlightResult& r, int harmon
   return e;
 }
 
+// While alive, forward flight's azimuth loops run on `threads` threads; then as before.
+class FlightThreads {
+ public:
+  explicit FlightThreads(int threads) : before_(analysis::flight_threads()) { analysis::set_flight_threads(threads); }
+  ~FlightThreads() { analysis::set_flight_threads(before_); }
+  FlightThreads(const FlightThreads&) = delete;
+  FlightThreads& operator=(const FlightThreads&) = delete;
+
+ private:
+  int before_;
+};
+
 double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const double c = a.dot(b);
   return c * c / (a.squaredNorm() * b.squaredNorm());
@@ -188,6 +200,9 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
         sc = cached->conditions[c];
       } else {
         const analysis::DesignPoint d = point(x, fp.flight);
+        // the design's own trim and Floquet: their azimuths on the evaluator's threads (the
+        // variables' pieces below are parallel instead); same results on any count
+        const FlightThreads on(threads_);
         auto r = std::make_shared<analysis::ForwardFlightResult>(
             analysis::solve_forward_flight(d.structure, d.flight, p.settings.flight));
         if (int(r->hub.harmonics.size()) < harmonic_)

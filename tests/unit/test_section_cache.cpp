@@ -1,0 +1,61 @@
+// The section cache (io/section_cache.hpp): a case read again with its sections unchanged finds
+// their beam properties without analysing them, bit for bit the same; a changed ply angle is
+// analysed again and differs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "rota/io/blade_case.hpp"
+#include "rota/io/case_edit.hpp"
+#include "rota/io/case_file.hpp"
+#include "rota/io/section_cache.hpp"
+
+using namespace rota;
+
+namespace {
+
+std::string two_cell_text() {
+  std::ifstream in(std::string(ROTA_EXAMPLES) + "/composite_blade_two_cell.yaml", std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+beam::StructuralCase resolved(const std::string& text) {
+  const io::Case c = io::parse_case(text, "two_cell.yaml");
+  return io::structural_case(c, io::required_blade(c));
+}
+
+}  // namespace
+
+TEST(SectionCache, AnUnchangedSectionIsAnalysedOnce) {
+  io::clear_section_cache();
+  const std::string text = two_cell_text();
+  const beam::StructuralCase a = resolved(text);
+  const io::SectionCacheStats first = io::section_cache_stats();
+  EXPECT_EQ(first.misses, 1);  // one named section, at every station
+  // a number that feeds no section: the tip sweep
+  const beam::StructuralCase b = resolved(io::with_parameter(text, "two_cell.yaml", "blade.tip.sweep_deg", 15.0));
+  const io::SectionCacheStats second = io::section_cache_stats();
+  EXPECT_EQ(second.misses, 1);
+  EXPECT_EQ(second.hits, first.hits + 1);
+  ASSERT_EQ(a.blade.stations.size(), b.blade.stations.size());
+  for (std::size_t i = 0; i < a.blade.stations.size(); ++i) {
+    EXPECT_EQ(a.blade.stations[i].section.stiffness, b.blade.stations[i].section.stiffness);
+    EXPECT_EQ(a.blade.stations[i].section.mass, b.blade.stations[i].section.mass);
+  }
+}
+
+TEST(SectionCache, AChangedPlyAngleIsAnalysedAgain) {
+  io::clear_section_cache();
+  const std::string text = two_cell_text();
+  const beam::StructuralCase a = resolved(text);
+  const std::string path = "sections.spar.walls.top.*.angle,-sections.spar.walls.bottom.*.angle";
+  const beam::StructuralCase b = resolved(io::with_parameter(text, "two_cell.yaml", path, 15.0));
+  EXPECT_EQ(io::section_cache_stats().misses, 2);
+  // a 15 deg angle changes the 6x6 by percents (its bending-torsion coupling, its bending stiffness)
+  const beam::Matrix6& ka = a.blade.stations[0].section.stiffness;
+  const beam::Matrix6& kb = b.blade.stations[0].section.stiffness;
+  EXPECT_GT((ka - kb).norm(), 1e-3 * ka.norm());
+}

@@ -275,7 +275,14 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
         Eigen::VectorXd Yt = Y + step * dx.head(N);
         const rotor::Controls ut = eq.with_trim(u, trim_vector(u) + step * dx.tail(nt));
         State st = evaluate(Yt, ut, false);
-        if (finite(st.hb.residual)) axial_correction(Yt, ut, st);
+        if (finite(st.hb.residual) && !axial.empty()) {
+          // the correction holds the other coordinates; where it makes the trial worse (strong
+          // axial coupling), the plain trial is kept
+          const Eigen::VectorXd Y_plain = Yt;
+          const State s_plain = st;
+          axial_correction(Yt, ut, st);
+          if (!(finite(st.hb.residual) && finite(st.trim) && merit(st) <= merit(s_plain))) Yt = Y_plain, st = s_plain;
+        }
         const bool ok = finite(st.hb.residual) && finite(st.trim);
         if (!fresh && !(ok && merit(st) < m0)) break;  // a kept Jacobian: recompute it instead
         if ((ok && merit(st) < m0) || (ok && ls >= 6)) {

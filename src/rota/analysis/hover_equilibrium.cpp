@@ -260,8 +260,12 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
       Equations et = evaluate(mt, qt);
       if (!axial.empty() && et.R.allFinite()) {
         Eigen::VectorXd qc = qt;
+        const Eigen::VectorXd R_plain = et.R;
         axial.correct(mt, qc, et.R, (1.0 - step) * axial.axial_part(e.R), 0, kAxialSweeps);
-        if (qc != qt) qt = qc, et.ct = thrust_coefficient_per_force(mt) * mt.airload_force(qt).z();
+        if (!(et.R.norm() <= R_plain.norm()))
+          et.R = R_plain;  // the correction made the trial worse (strong axial coupling): the plain one
+        else if (qc != qt)
+          qt = qc, et.ct = thrust_coefficient_per_force(mt) * mt.airload_force(qt).z();
       }
       const double mt_ = merit(et.R.norm(), g_inflow(lt, et.ct), g_thrust(et.ct));
       const bool descent = mt_ < m0;

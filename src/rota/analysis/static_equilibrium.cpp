@@ -98,7 +98,11 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     for (int ls = 0; ls < 8; ++ls, step *= 0.5) {
       Eigen::VectorXd trial = q + step * dq;
       Eigen::VectorXd Rt = model.static_residual(trial);
+      const Eigen::VectorXd plain = trial, R_plain = Rt;
       axial.correct(model, trial, Rt, (1.0 - step) * axial.axial_part(R), 1, sweeps);
+      // the correction holds the other dofs: where the axial dofs are strongly coupled to them
+      // (extension-twist plies on a turned tip) it can make the trial worse; then the plain one
+      if (!(Rt.norm() <= R_plain.norm())) trial = plain, Rt = R_plain;
       const double nt = Rt.norm();
       if (std::isfinite(nt) && nt < (1.0 - 1e-4 * step) * norm) {
         q = trial;

@@ -1,6 +1,6 @@
 # Single-cell composite hingeless rotor blade: the single-cell blade of the free-vibration study
-# (NASA CR-4665, Figs. 9.1-9.2; MODEL.md 11.5 case H1; docs/studies.md). The report's baseline
-# (its Table 8.2) is lost, so this is a literature fill-in [L] (MODEL.md 12.1): a BO-105-like
+# (NASA CR-4665, Figs. 9.1-9.2; case H1; docs/studies.md). The report's baseline
+# (its Table 8.2) is lost, so this is a literature fill-in: a BO-105-like
 # soft-in-plane four-bladed hingeless rotor, R = 4.91 m, 425 rpm (BO-105: R = 4.91 m, c = 0.27 m,
 # NACA 23012, 424-425 rpm), with a graphite/epoxy box spar and a uniform blade. Units SI.
 #
@@ -14,21 +14,21 @@
 # Each `as4` entry is a 1.0 mm group of plies at one angle (about eight 0.127 mm plies).
 #
 # Non-structural mass: the spar alone weighs 2.06 kg/m, a real blade about 6.3 kg/m (Lock number
-# 5.5 with c = 0.27 m, MODEL.md 12.1). The rest (skin, core, leading-edge weight, trailing edge)
+# 5.5 with c = 0.27 m). The rest (skin, core, leading-edge weight, trailing edge)
 # is the `ballast` ply on the outer face of the two vertical walls: a LUMPED-EQUIVALENT material
 # (density 23,500 kg/m^3, heavier than tungsten; stiffness negligible, E = 0.1 GPa), placed front
 # and rear symmetrically so that the mass centre stays on the shear centre; the blade weighs
 # 6.34 kg/m, with a polar mass radius of gyration of 0.040 m.
 #
 # Rotating frequencies at the baseline (rota_study, with Coriolis coupling): 1L 0.72, 1F 1.10,
-# 2F 2.96, 2L 4.15, 1T 4.38, 3F 5.79 /rev (MODEL.md 12.1: omega_F ~ 1.12, omega_L ~ 0.73,
+# 2F 2.96, 2L 4.15, 1T 4.38, 3F 5.79 /rev (the report's summary: omega_F ~ 1.12, omega_L ~ 0.73,
 # omega_T ~ 3-5 /rev).
 rota: 1
 units: SI
 title: Single-cell composite hingeless blade (BO-105-like, graphite/epoxy box spar)
 materials:
   # AS4/3501-6 graphite/epoxy, the values of the Chandra boxes (examples/chandra_cus15.yaml) in SI
-  # (MODEL.md 12.1 suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
+  # (nu12 = 0.30 as in Chandra, Stemple & Chopra 1990).
   as4: {E1: 141.96e9, E2: 9.79e9, G12: 6.00e9, G23: 4.80e9, nu12: 0.30, nu23: 0.34, rho: 1540}
   # Lumped-equivalent non-structural mass (see above): not a real material.
   ballast: {E: 1.0e8, nu: 0.3, rho: 23500}

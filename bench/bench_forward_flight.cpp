@@ -15,9 +15,11 @@
 //    rest (generalized-alpha, 252 steps per rev, implicit because of the stiff axial dofs; the
 //    periodicity tolerance tightened by decades, each march going on from where the last stopped,
 //    until its 4/rev hub loads are as accurate as the balance's; the time is that of all the
-//    marching); the reference is a 12-harmonic balance. Slow: the lightly damped lag mode takes
-//    hundreds of revolutions to die out (minutes of marching). Counters: each method's 4/rev error
-//    (relative to the 4/rev amplitude), revolutions, times and their ratio.
+//    marching); the reference is a 12-harmonic balance. shooting:0 the plain march, slow: the
+//    lightly damped 3L mode takes hundreds of revolutions to die out (minutes of marching);
+//    shooting:1 the periodic state by shooting (Newton on the state at psi = 0), each tolerance's
+//    solve started from the last. Counters: each method's 4/rev error (relative to the 4/rev
+//    amplitude), revolutions, times and their ratio.
 //  - sensitivity/parameters:P: the derivatives of the trim, C_T, the 4/rev hub loads and the
 //    objective of that trimmed composite blade (the `trim` case above) by the direct method
 //    (flight_sensitivity.hpp) with respect to P parameters of the structure and the flight
@@ -224,6 +226,7 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
       to.max_revolutions = 2000;
       to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs are coordinates
       to.steps_per_rev = 252;
+      to.solver = state.range(0) == 1 ? analysis::PeriodicSolver::shooting : analysis::PeriodicSolver::march;
       a = std::chrono::steady_clock::now();
       const analysis::TimeMarchingResult tm =
           revolutions == 0 ? analysis::march_to_periodic(blade, b.controls, t.condition.advance_ratio,
@@ -328,5 +331,5 @@ BENCHMARK(BM_sensitivity)->Arg(1)->Arg(4)->ArgName("parameters")->Unit(benchmark
 BENCHMARK(BM_sensitivity_ply)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_trim)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_floquet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_hb_vs_time_marching)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_hb_vs_time_marching)->Arg(1)->Arg(0)->ArgName("shooting")->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -53,6 +53,7 @@ struct FlightOptions {
   std::string out_dir;
   bool plots = true;
   std::string method = "harmonic-balance";  // or "time-marching" (the response at the trimmed controls)
+  std::string periodic_solver = "shooting";  // time-marching: or "march"
   std::vector<std::string> sensitivities;   // trim: case paths (io/case_edit.hpp) to differentiate by
   std::string sensitivity_method = "direct";  // analysis::sensitivity_method
   int threads = 1;                          // analysis::set_flight_threads

@@ -152,10 +152,11 @@ int run_flight(const FlightOptions& o, bool floquet) {
     if (r.blade->basis().size() > r.blade->basis().mode_count) {
       to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs are stiff
       to.steps_per_rev = 252;                     // 4/rev hub loads within 0.5 % of the balance
-      to.tolerance = 1e-7;
+      to.tolerance = o.periodic_solver == "march" ? 1e-7 : 1e-9;
     }
+    if (o.periodic_solver == "march") to.solver = analysis::PeriodicSolver::march;
     to.progress = [](int rev, double err) { spdlog::info("  revolution {:3d}  periodicity {:.2e}", rev, err); };
-    spdlog::info("time marching at the trimmed controls");
+    spdlog::info("time marching at the trimmed controls ({})", o.periodic_solver);
     const analysis::TimeMarchingResult tm = analysis::march_to_periodic(
         *r.blade, r.controls, r.condition.advance_ratio, Eigen::VectorXd::Zero(r.blade->modes()), to);
     r.response = tm.response;
@@ -165,7 +166,10 @@ int run_flight(const FlightOptions& o, bool floquet) {
       const beam::NodeDeflection d = r.blade->model().deflections(r.blade->physical(r.response.value(t.psi))).back();
       t.lag = d.u2, t.flap = d.u3, t.twist = d.twist;
     }
-    method = fmt::format("time marching ({} revolutions, {} steps per rev)", tm.revolutions, tm.steps_per_rev);
+    method = o.periodic_solver == "march"
+                 ? fmt::format("time marching ({} revolutions, {} steps per rev)", tm.revolutions, tm.steps_per_rev)
+                 : fmt::format("time marching, shooting ({} Newton steps, {} revolutions, {} steps per rev)",
+                               tm.shooting_iterations, tm.revolutions, tm.steps_per_rev);
   }
   std::optional<analysis::FloquetResult> fl;
   if (floquet) {

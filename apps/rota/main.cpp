@@ -116,6 +116,10 @@ int run(int argc, char** argv) {
     cmd->add_option("--method", fl.method,
                     "periodic response: harmonic-balance (with the trim), or time-marching (at the trimmed controls)")
         ->check(CLI::IsMember({"harmonic-balance", "time-marching"}));
+    cmd->add_option("--periodic-solver", fl.periodic_solver,
+                    "time-marching: shooting (default; Newton on the state at psi = 0, a few revolutions) or march "
+                    "(revolution after revolution until one repeats the last)")
+        ->check(CLI::IsMember({"shooting", "march"}));
     cmd->add_option("--threads", fl.threads, "threads for the azimuths of each balance evaluation (default 1)")
         ->check(CLI::Range(1, 256));
     return cmd;

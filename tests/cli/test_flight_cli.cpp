@@ -51,6 +51,28 @@ TEST_F(FlightCli, FloquetGivesTrimHubLoadsTipResponseAndExponents) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
 }
 
+// `--method time-marching`: the periodic response by shooting (the default) to its 1e-9, reported
+// with its convergence record; the marched loads of the four blades cancel but for the 4/rev
+// (their accuracy against the balance: HarmonicBalanceVsTimeMarching; this case's 4 harmonics
+// leave the balance itself 10 % short at 4/rev).
+TEST_F(FlightCli, TimeMarchingByShootingReportsItsPeriodicity) {
+  const std::string c = write("ff.yaml", kFlight);
+  const Output o = rota("trim " + c + " --json --method time-marching");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_NE(j["method"].get<std::string>().find("shooting"), std::string::npos) << j["method"];
+  EXPECT_LE(j["periodicity_convergence"]["residual"].get<double>(), 1e-9);
+  EXPECT_LE(j["periodicity_convergence"]["iterations"].get<int>(), 8);
+  const auto& h = j["hub_loads"]["harmonics"];
+  for (const char* k : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) {
+    EXPECT_GT(h[3][k]["amplitude"].get<double>(), 0.0) << k;
+    EXPECT_LT(h[0][k]["amplitude"].get<double>(), 1e-9 * h[3][k]["amplitude"].get<double>() + 1e-9) << k;
+  }
+  const Output bad = rota("trim " + c + " --method time-marching --periodic-solver newton");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("periodic-solver"), std::string::npos) << bad.err;
+}
+
 TEST_F(FlightCli, BrokenFlightInputsGiveExitCode2AtTheirLine) {
   struct Case {
     std::string name, text;

@@ -79,3 +79,48 @@ TEST(HarmonicBalanceVsTimeMarching, SamePeriodicResponseAtTheTrimmedControls) {
   }
   RecordProperty("revolutions", tm.revolutions);
 }
+
+// Shooting where the plain march cannot: the same blade without structural damping, 8 modes (the
+// example examples/forward_flight/soft_inplane_baseline.yaml). Its 3L mode at 11.2/rev is damped
+// by 7e-4 per rev (a multiplier of 0.995): marched, the transient stalls near 1e-5 after 200
+// revolutions. Shooting from rest reaches 1e-9 in a few revolutions, each Newton step from the
+// second on cutting the periodicity error a hundredfold (the Jacobian is the scheme's own
+// revolution linearized: seen 1e-3 per step; a Jacobian of the exact flow instead of the
+// generalized-alpha map stalls at 0.5 per step, the 3L phase error of the scheme being ~0.5 rad
+// per revolution). The 4/rev hub loads agree with the balance's as in the test above.
+TEST(HarmonicBalanceVsTimeMarching, ShootingReachesThePeriodicResponseOfALightlyDampedBlade) {
+  beam::StructuralCase c = soft_inplane_blade();
+  c.blade.elements = 10;
+  rotor::FlightCondition fc;
+  fc.advance_ratio = 0.3;
+  analysis::ForwardFlightOptions o;
+  o.basis.modes = 8;
+  o.harmonics = 6;
+  const analysis::ForwardFlightResult hb = analysis::solve_forward_flight(c, fc, o);
+
+  analysis::TimeMarchingOptions to;
+  to.harmonics = o.harmonics;
+  to.load_samples = hb.azimuths;
+  to.tolerance = 1e-9;
+  to.scheme = analysis::TimeScheme::newmark;
+  to.steps_per_rev = 252;
+  ASSERT_EQ(to.solver, analysis::PeriodicSolver::shooting);  // the default
+  rotor::ModalBlade blade = *hb.blade;
+  const analysis::TimeMarchingResult tm =
+      analysis::march_to_periodic(blade, hb.controls, fc.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
+  std::printf("shooting: %d Newton steps, %d revolutions, periodicity by step:", tm.shooting_iterations,
+              tm.revolutions);
+  for (double e : tm.history) std::printf(" %.2e", e);
+  std::printf("\n");
+  EXPECT_LE(tm.periodicity_error, to.tolerance);
+  EXPECT_LE(tm.revolutions, 8);
+  ASSERT_GE(tm.history.size(), 3u);
+  for (std::size_t k = 2; k < tm.history.size(); ++k) EXPECT_LT(tm.history[k], 1e-2 * tm.history[k - 1]) << k;
+  const rotor::HubLoads hub = rotor::hub_loads(tm.root, 4, 8);
+  const rotor::Load6 a_tm = hub.harmonic(4).amplitude();
+  for (int k = 0; k < 6; ++k) {
+    const rotor::Load6 d = hb.hub.harmonic(4).cosine - hub.harmonic(4).cosine;
+    const rotor::Load6 e = hb.hub.harmonic(4).sine - hub.harmonic(4).sine;
+    EXPECT_LT(std::hypot(d(k), e(k)), 0.02 * a_tm(k)) << "4/rev hub load " << k;
+  }
+}

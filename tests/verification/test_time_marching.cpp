@@ -138,6 +138,7 @@ TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
   rotor::Controls u;
   u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
   analysis::TimeMarchingOptions o;
+  o.solver = analysis::PeriodicSolver::march;  // the transient is what is checked
   o.steps_per_rev = 96;
   o.harmonics = 12;
   o.tolerance = 1e-11;
@@ -167,6 +168,7 @@ TEST(TimeMarching, NotConvergedThrowsWithASummary) {
   rotor::Controls u;
   u.collective = 6.0 * kDeg;
   analysis::TimeMarchingOptions o;
+  o.solver = analysis::PeriodicSolver::march;
   o.max_revolutions = 2;
   try {
     analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
@@ -178,4 +180,44 @@ TEST(TimeMarching, NotConvergedThrowsWithASummary) {
   }
   o.load_samples = 6;  // not a multiple of the 4 blades
   EXPECT_THROW(analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o), std::invalid_argument);
+}
+
+// Shooting and the plain march solve the same periodicity condition of the same discrete map:
+// the rigid flapping blade above (RK4, 96 steps per rev) to 1e-11 both ways. Their periodic
+// responses agree to 1e-9 of the response (the tolerance amplified by 1 / (1 - |Lambda|) = 1.3 of
+// the flap mode, with margin), shooting in a few revolutions where the march needs the transient
+// to decay. A shooting run stopped early reports its summary, never a result.
+TEST(TimeMarching, ShootingFindsThePlainMarchsPeriodicResponse) {
+  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
+  rotor::Controls u;
+  u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
+  analysis::TimeMarchingOptions o;
+  o.steps_per_rev = 96;
+  o.harmonics = 12;
+  o.tolerance = 1e-11;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  const analysis::TimeMarchingResult shot = analysis::march_to_periodic(blade, u, 0.3, zero, o);
+  o.solver = analysis::PeriodicSolver::march;
+  const analysis::TimeMarchingResult marched = analysis::march_to_periodic(blade, u, 0.3, zero, o);
+  std::printf("shooting: %d Newton steps, %d revolutions; march: %d revolutions\n", shot.shooting_iterations,
+              shot.revolutions, marched.revolutions);
+  EXPECT_LE(shot.periodicity_error, 1e-11);
+  EXPECT_LE(shot.revolutions, 6);
+  EXPECT_LT(shot.revolutions, marched.revolutions / 2);
+  const double scale = marched.response.coefficients.cwiseAbs().maxCoeff();
+  EXPECT_LT((shot.response.coefficients - marched.response.coefficients).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  double root_scale = 0.0;
+  for (const rotor::Load6& l : marched.root) root_scale = std::max(root_scale, l.cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < shot.root.size(); ++i)
+    EXPECT_LT((shot.root[i] - marched.root[i]).cwiseAbs().maxCoeff(), 1e-8 * root_scale) << i;
+
+  o.solver = analysis::PeriodicSolver::shooting;
+  o.max_revolutions = 2;
+  try {
+    analysis::march_to_periodic(blade, u, 0.3, zero, o);
+    FAIL() << "no error";
+  } catch (const ConvergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("by shooting in 2 revolutions (periodicity error residual first"), std::string::npos) << m;
+  }
 }

@@ -1,6 +1,7 @@
-// The section cache (io/section_cache.hpp): a case read again with its sections unchanged finds
-// their beam properties without analysing them, bit for bit the same; a changed ply angle is
-// analysed again and differs.
+// The section cache (io/section_cache.hpp) and the tuned-blade cache (io/blade_case.hpp): a case
+// read again with its sections unchanged finds their beam properties without analysing them, bit
+// for bit the same; a changed ply angle is analysed again and differs. The same for a uniform
+// blade's tuning.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -58,4 +59,30 @@ TEST(SectionCache, AChangedPlyAngleIsAnalysedAgain) {
   const beam::Matrix6& ka = a.blade.stations[0].section.stiffness;
   const beam::Matrix6& kb = b.blade.stations[0].section.stiffness;
   EXPECT_GT((ka - kb).norm(), 1e-3 * ka.norm());
+}
+
+// A uniform blade (examples/hover_isotropic_stiff_inplane.yaml) is tuned once for all the
+// collectives of a sweep, bit for bit the same blade; a changed target frequency or rotor speed
+// tunes it again, to a different blade.
+TEST(TunedBladeCache, AUniformBladeIsTunedOnceWhileItsInputsDoNotChange) {
+  io::clear_tuned_blade_cache();
+  std::ifstream in(std::string(ROTA_EXAMPLES) + "/hover_isotropic_stiff_inplane.yaml", std::ios::binary);
+  std::ostringstream t;
+  t << in.rdbuf();
+  const std::string text = t.str(), file = "uniform.yaml";
+  auto tuned = [&](const std::string& path, double value) {
+    const io::Case c = io::parse_case(io::with_parameter(text, file, path, value), file);
+    return io::structural_case(c, io::required_blade(c));
+  };
+  const beam::StructuralCase a = tuned("hover.collective_deg", 4.0);
+  const beam::StructuralCase b = tuned("hover.collective_deg", 9.0);
+  EXPECT_EQ(io::tuned_blade_cache_stats().misses, 1);
+  EXPECT_EQ(io::tuned_blade_cache_stats().hits, 1);
+  EXPECT_EQ(a.blade.stations[0].section.stiffness, b.blade.stations[0].section.stiffness);
+  const beam::StructuralCase c = tuned("blade.uniform.lag_per_rev", 1.4);
+  const beam::StructuralCase d = tuned("rotor.rpm", 350.0);
+  EXPECT_EQ(io::tuned_blade_cache_stats().misses, 3);
+  const beam::Matrix6& ka = a.blade.stations[0].section.stiffness;
+  EXPECT_GT((ka - c.blade.stations[0].section.stiffness).norm(), 1e-3 * ka.norm());
+  EXPECT_GT((ka - d.blade.stations[0].section.stiffness).norm(), 1e-3 * ka.norm());
 }

@@ -10,6 +10,8 @@
 
 #include "rota/beam/section_link.hpp"
 #include "rota/io/schema.hpp"
+#include "rota/core/sha256.hpp"
+#include "rota/io/keyed_cache.hpp"
 #include "rota/io/section_cache.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -405,13 +407,61 @@ std::optional<BladeSpec> read_blade(const Case& c) {
   return s;
 }
 
+namespace {
+
+template <typename T>
+void put(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+void put_vector(std::string& s, const Eigen::Vector3d& v) { put(s, v(0)), put(s, v(1)), put(s, v(2)); }
+void put_hinge(std::string& s, const std::optional<beam::HingeInput>& h) {
+  put(s, bool(h));
+  if (h) put(s, h->spring), put(s, h->damper);
+}
+
+// Every number the tuning of a uniform blade reads (the blade without stations, the targets).
+std::string tuning_key(const beam::StructuralCase& c, const analysis::UniformTarget& t) {
+  std::string s;
+  const beam::RotorInput& r = c.rotor;
+  put(s, r.blades), put(s, r.radius), put(s, r.rpm), put(s, r.precone_deg), put(s, r.root_offset),
+      put(s, r.collective_deg);
+  const beam::BladeInput& b = c.blade;
+  put(s, b.elements), put(s, b.pretwist.size());
+  for (const Eigen::Vector2d& p : b.pretwist) put(s, p(0)), put(s, p(1));
+  put(s, b.tip.length), put(s, b.tip.sweep_deg), put(s, b.tip.anhedral_deg), put(s, b.tip.elements);
+  put_hinge(s, b.root.flap_hinge), put_hinge(s, b.root.lag_hinge);
+  put(s, b.options.exact_root_shear), put(s, b.options.restrained_root_warping),
+      put(s, b.options.continuous_tip_warping);
+  put_vector(s, c.loads.tip_force), put_vector(s, c.loads.tip_moment), put_vector(s, c.loads.distributed_force);
+  put(s, t.flap_per_rev), put(s, t.lag_per_rev), put(s, t.torsion_per_rev), put(s, t.mass_per_length),
+      put(s, t.radius_of_gyration), put(s, t.axial_to_flap);
+  return sha256_hex(s);
+}
+
+KeyedCache<beam::StructuralCase>& tuned_blades() {
+  static KeyedCache<beam::StructuralCase> c(kTunedBladeCacheSize);
+  return c;
+}
+
+}  // namespace
+
+CacheStats tuned_blade_cache_stats() { return tuned_blades().stats(); }
+void clear_tuned_blade_cache() { tuned_blades().clear(); }
+
 beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec) {
   beam::StructuralCase out;
   out.rotor = spec.rotor;
   out.blade = spec.blade;
   out.blade.stations.clear();
   out.loads = spec.loads;
-  if (spec.uniform) return analysis::tune_uniform_blade(out, *spec.uniform);
+  if (spec.uniform) {
+    // a sweep of a number the tuning does not read (a collective, an advance ratio) finds it here
+    bool cached = false;
+    beam::StructuralCase tuned = tuned_blades().get(
+        tuning_key(out, *spec.uniform), [&] { return analysis::tune_uniform_blade(out, *spec.uniform); }, &cached);
+    if (cached) spdlog::debug("blade: uniform blade tuned before, unchanged");
+    return tuned;
+  }
 
   std::map<std::string, beam::BeamSection> analysed;  // each named section once
   for (std::size_t i = 0; i < spec.stations.size(); ++i) {

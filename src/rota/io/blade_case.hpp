@@ -12,6 +12,7 @@
 #include "rota/beam/blade_input.hpp"
 #include "rota/io/aero_case.hpp"
 #include "rota/io/flight_case.hpp"
+#include "rota/io/keyed_cache.hpp"
 #include "rota/io/case_file.hpp"
 
 namespace rota::io {
@@ -57,8 +58,14 @@ BladeSpec required_blade(const Case& c);
 // properties moved to its shear centre), engineering properties and matrices converted, a
 // `uniform` blade tuned (analysis::tune_uniform_blade). Throws InputError (at the top of the file)
 // when the case has no blade, and ConvergenceError when a uniform blade cannot be tuned.
+// A uniform blade's tuning is kept by every number it reads (the rotor, the blade but its stations,
+// the loads, the targets): a sweep or an optimization step that changes none of them (a
+// collective, an advance ratio) does not tune it again. At most kTunedBladeCacheSize entries.
 beam::StructuralCase structural_case(const Case& c);
 beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec);
+constexpr std::size_t kTunedBladeCacheSize = 16;
+CacheStats tuned_blade_cache_stats();
+void clear_tuned_blade_cache();
 // The structural case with the airloads enabled; InputError (at the top of the file) when the
 // case has no `aero`.
 beam::StructuralCase aeroelastic_case(const Case& c, const BladeSpec& spec);

@@ -1,12 +1,10 @@
 #include "rota/io/section_cache.hpp"
 
-#include <deque>
-#include <map>
-#include <mutex>
 #include <string>
 
 #include "rota/beam/section_link.hpp"
 #include "rota/core/sha256.hpp"
+#include "rota/io/keyed_cache.hpp"
 #include "rota/section/section_solver.hpp"
 
 namespace rota::io {
@@ -36,57 +34,19 @@ std::string mesh_key(const section::SectionMesh& m) {
   return sha256_hex(s);
 }
 
-struct Cache {
-  std::mutex mutex;
-  std::map<std::string, beam::BeamSection> entries;
-  std::deque<std::string> order;  // oldest first
-  SectionCacheStats stats;
-};
-Cache& cache() {
-  static Cache c;
+KeyedCache<beam::BeamSection>& cache() {
+  static KeyedCache<beam::BeamSection> c(kSectionCacheSize);
   return c;
 }
 
 }  // namespace
 
 beam::BeamSection analysed_section(const section::SectionMesh& mesh, bool* cached) {
-  const std::string key = mesh_key(mesh);
-  if (cached) *cached = false;
-  Cache& c = cache();
-  {
-    const std::lock_guard<std::mutex> lock(c.mutex);
-    if (const auto it = c.entries.find(key); it != c.entries.end()) {
-      ++c.stats.hits;
-      if (cached) *cached = true;
-      return it->second;
-    }
-    ++c.stats.misses;
-  }
-  // analysed outside the lock: other threads' sections meanwhile (two threads may analyse the
-  // same new section at once; both get the same result)
-  beam::BeamSection b = beam::from_section_result(section::analyze_section(mesh));
-  const std::lock_guard<std::mutex> lock(c.mutex);
-  if (c.entries.emplace(key, b).second) {
-    c.order.push_back(key);
-    if (c.order.size() > kSectionCacheSize) {
-      c.entries.erase(c.order.front());
-      c.order.pop_front();
-    }
-  }
-  return b;
+  return cache().get(mesh_key(mesh), [&] { return beam::from_section_result(section::analyze_section(mesh)); }, cached);
 }
 
-SectionCacheStats section_cache_stats() {
-  const std::lock_guard<std::mutex> lock(cache().mutex);
-  return cache().stats;
-}
+SectionCacheStats section_cache_stats() { return cache().stats(); }
 
-void clear_section_cache() {
-  Cache& c = cache();
-  const std::lock_guard<std::mutex> lock(c.mutex);
-  c.entries.clear();
-  c.order.clear();
-  c.stats = {};
-}
+void clear_section_cache() { cache().clear(); }
 
 }  // namespace rota::io

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "rota/beam/beam_section.hpp"
+#include "rota/io/keyed_cache.hpp"
 #include "rota/section/section_mesh.hpp"
 
 namespace rota::io {
@@ -18,9 +19,7 @@ constexpr std::size_t kSectionCacheSize = 64;
 // from the cache when this mesh was analysed before (then *cached is set true).
 beam::BeamSection analysed_section(const section::SectionMesh& mesh, bool* cached = nullptr);
 
-struct SectionCacheStats {
-  long hits = 0, misses = 0;
-};
+using SectionCacheStats = CacheStats;
 SectionCacheStats section_cache_stats();
 void clear_section_cache();
 

@@ -197,6 +197,8 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
   auto trim_vector = [&](const rotor::Controls& uu) { return eq.trim_vector(uu); };
   double contraction = 1.0;  // sqrt(merit after / before) of the last step
   bool kept_last = false, polished = false;  // the last step with a kept Jacobian; the polish step done
+  std::vector<double> merits;  // at every iteration (for the stall window)
+  double trust = o.trim_trust;  // the trust radius of the trim variables (from rest; 0: none)
   for (int it = 0;; ++it) {
     const double rb = s.hb.residual.cwiseAbs().maxCoeff() / forcing;
     const double rt = nt ? s.trim.cwiseAbs().maxCoeff() : 0.0;
@@ -219,6 +221,12 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       break;
     }
     polished = met;  // this step is the polish step
+    merits.push_back(merit(s));
+    const int w = o.stall_iterations;
+    if (w > 0 && it >= w && !(merits[std::size_t(it)] < 0.25 * merits[std::size_t(it - w)]))
+      throw ConvergenceError(fmt::format("forward flight at mu = {:.3f}: the coupled trim stalled (the merit did not "
+                                         "halve in {} Newton iterations; {})",
+                                         mu, w, test.summary()));
     if (it >= o.max_iterations)
       throw ConvergenceError(fmt::format(
           "forward flight at mu = {:.3f}: no coupled trim after {} Newton iterations (|f| {:.2e}, |trim| {:.2e}; {}); "
@@ -270,7 +278,12 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
       };
       // backtracking on the scaled residual
       bool taken = false;
-      double step = 1.0;
+      // The trust region on the trim variables (ForwardFlightOptions::trim_trust): from rest only;
+      // a solve from a neighbouring solution takes its Newton steps whole. The radius doubles
+      // after a step taken whole and shrinks to the step taken after a backtrack.
+      const double trim_step = nt && from_rest && trust > 0.0 ? dx.tail(nt).cwiseAbs().maxCoeff() : 0.0;
+      const double first_step = trim_step > trust ? trust / trim_step : 1.0;
+      double step = first_step;
       for (int ls = 0;; ++ls) {
         Eigen::VectorXd Yt = Y + step * dx.head(N);
         const rotor::Controls ut = eq.with_trim(u, trim_vector(u) + step * dx.tail(nt));
@@ -300,6 +313,7 @@ CoupledSolution solve_coupled(rotor::ModalBlade& blade, const rotor::FlightCondi
               updates.emplace_back((sx - Hy) / d, std::move(b));
             }
           }
+          if (trim_step > 0.0) trust = step == first_step ? 2.0 * trust : std::max(step * trim_step, 0.2 * o.trim_trust);
           Y = Yt;
           u = ut;
           s = std::move(st);  // without derivatives: computed when the next step needs them
@@ -449,20 +463,49 @@ ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const ro
   Eigen::VectorXd Y = Eigen::VectorXd::Zero(hb.size());
   rotor::Controls u = out.rigid_start;
   CoupledSolution sol;
-  try {
-    sol = solve_coupled(blade, fc, hb, Y, u, o);
-  } catch (const ConvergenceError& err) {
-    if (!o.continuation || fc.advance_ratio <= 0.1) throw;
-    if (o.progress) o.progress(std::string("  direct solution failed (") + err.what() + "); stepping mu up from hover");
+  // From the rigid-blade trim: Newton with whole steps; when it fails or stalls, Newton with the
+  // trim variables in a trust region; when that fails too, the continuation in mu. Each of the two
+  // orders trims designs the other does not (a strongly coupled blade: the whole steps stall
+  // after a first step of -6 deg of collective and one of +22 deg; another: the trust region leads
+  // to a stationary point of the merit that is no solution, at 0.9 deg instead of 3.9 deg).
+  const bool fallback = o.continuation && fc.advance_ratio > 0.1;
+  std::vector<ForwardFlightOptions> attempts(1, o);
+  if (fallback) {
+    attempts[0].stall_iterations = attempts[0].stall_iterations > 0 ? attempts[0].stall_iterations : kDirectStallIterations;
+    attempts.push_back(attempts[0]);
+    attempts[0].trim_trust = 0.0;
+    attempts[1].trim_trust = o.trim_trust > 0.0 ? o.trim_trust : kTrimTrust;
+  }
+  std::string failures;
+  for (std::size_t a = 0; a < attempts.size(); ++a) {
+    try {
+      Y.setZero();
+      u = out.rigid_start;
+      sol = solve_coupled(blade, fc, hb, Y, u, attempts[a]);
+      failures.clear();
+      break;
+    } catch (const ConvergenceError& err) {
+      if (!fallback) throw;
+      failures += std::string(failures.empty() ? "" : "; ") + err.what();
+      if (o.progress)
+        o.progress(std::string("  direct solution ") + (a == 0 ? "" : "in a trust region ") + "failed (" + err.what() +
+                   ")");
+    }
+  }
+  if (!failures.empty()) {
+    if (o.progress) o.progress("  stepping mu up from hover");
     // continuation: from a low advance ratio up, each step starting from the last solution
     const int steps = int(std::ceil(fc.advance_ratio / 0.05));
     Y.setZero();
     rotor::FlightCondition f = fc;
     f.advance_ratio = fc.advance_ratio / steps;
     u = rigid_trim(f, ref.rigid);
+    ForwardFlightOptions step = o;
+    step.stall_iterations = 0;  // nothing to fall back on
+    step.trim_trust = attempts.back().trim_trust;  // the first step is from rest
     for (int k = 1; k <= steps; ++k) {
       f.advance_ratio = fc.advance_ratio * k / steps;
-      sol = solve_coupled(blade, f, hb, Y, u, o);
+      sol = solve_coupled(blade, f, hb, Y, u, step);
       out.continuation_steps = k;
     }
   }

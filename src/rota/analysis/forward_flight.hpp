@@ -20,6 +20,9 @@
 
 namespace rota::analysis {
 
+constexpr int kDirectStallIterations = 6;
+constexpr double kTrimTrust = 0.05;
+
 struct ForwardFlightOptions {
   rotor::ModalBasisOptions basis;  // 8 modes by default
   int harmonics = 6;               // N_h
@@ -27,6 +30,16 @@ struct ForwardFlightOptions {
   int max_iterations = 30;         // Newton iterations (each continuation step)
   double tolerance = 1e-9;         // |f| relative to the forcing, and the trim equations (coefficients)
   bool continuation = true;        // when the direct solution fails: step the advance ratio up from hover
+  // A solve is given up when the square root of its merit has not halved in this many
+  // iterations (0: never, it runs to max_iterations). solve_forward_flight's direct attempt, which
+  // has the continuation to fall back on, uses kDirectStallIterations: a stalled Newton from a
+  // poor start costs more than the continuation does.
+  int stall_iterations = 0;
+  // A trust region on the trim variables (angles in rad, the inflow) in a solve from rest: a Newton
+  // step moving any by more than this is scaled down to it (0: whole steps). The linearized trim
+  // can be poor far from the solution; solve_forward_flight's second direct attempt uses
+  // kTrimTrust (2.9 deg).
+  double trim_trust = 0.0;
   std::function<void(const std::string&)> progress;  // one line per iteration
 };
 

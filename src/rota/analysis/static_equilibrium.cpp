@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
+#include <string>
 
 #include "rota/analysis/axial_correction.hpp"
 #include "rota/analysis/banded_solver.hpp"
@@ -130,6 +133,29 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
   return out;
 }
 
+// Why a stalled equilibrium stalls, when the blade says so: a real eigenvalue of the tangent
+// stiffness over the mass, K x = omega^2 M x, at or below zero where Newton stopped: no stiffness
+// left against that shape (an aeroelastic divergence, a buckling), so no nearby equilibrium for
+// Newton to find. Empty when every real one is positive.
+std::string divergence_note(const beam::BladeModel& model, const Eigen::VectorXd& q) {
+  const beam::Tangents t = model.tangents(q, model.has_airloads());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t.M);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(lu.solve(t.K), false);
+  if (es.info() != Eigen::Success) return {};
+  const double Om2 = std::max(model.omega() * model.omega(), 1e-300);
+  double lowest = INFINITY;
+  for (int i = 0; i < es.eigenvalues().size(); ++i) {
+    const std::complex<double> l = es.eigenvalues()(i);
+    if (std::abs(l.imag()) <= 1e-6 * std::abs(l)) lowest = std::min(lowest, l.real());
+  }
+  if (!(lowest <= 0.0)) return {};
+  return fmt::format(" The tangent stiffness has a real eigenvalue omega^2 = {:.3g} Omega^2 <= 0 where it stopped "
+                     "(K x = omega^2 M x{}): the blade has no stiffness left against that shape, a static divergence{}, "
+                     "at or near which Newton finds no equilibrium.",
+                     lowest / Om2, model.has_airloads() ? ", the airloads' stiffness included" : "",
+                     model.has_airloads() ? " (aeroelastic)" : "");
+}
+
 // From q = start (zero: the undeformed blade, where the first tangent is the force scale's).
 StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOptions& o, const Eigen::VectorXd& start) {
   beam::BladeModel model = model_in;
@@ -172,8 +198,9 @@ StaticResult solve_static_from(const beam::BladeModel& model_in, const StaticOpt
         for (double& h : relative) h /= force_scale;
         throw ConvergenceError(fmt::format(
             "static equilibrium did not converge: stalled at load factor {:.4f}; |R| / force scale: {}. "
-            "Check the loads and stiffnesses, refine the mesh, or allow more Newton iterations or load steps.",
-            done, residual_summary(relative, res.iterations, o.tolerance, s.convergence.floor)));
+            "Check the loads and stiffnesses, refine the mesh, or allow more Newton iterations or load steps.{}",
+            done, residual_summary(relative, res.iterations, o.tolerance, s.convergence.floor),
+            divergence_note(model, trial)));
       }
     }
   }

@@ -2,16 +2,19 @@
 // blade (examples/composite_blade_single_cell.yaml, a graphite/epoxy box spar whose section is
 // analysed once) cut to 10 straight elements + 1 swept-tip element (20 deg sweep), with a
 // BO-105-like aero (chord 0.27 m, Lock number 5.5) at 8 deg collective. The argument `modal`
-// picks the stability: 0 every eigenvalue of the full system (156 dofs), 1 on 6 rotating modes
-// (the default modal basis), 2 on 6 modes + the first axial mode.
-//  - hover_point/modal: coupled equilibrium (momentum inflow) + stability, from the undeformed blade;
-//  - collective_sweep_40/threads/modal: 40 collectives 0 to 12 deg on 1 and 2 threads, each point
+// picks the stability: 0 every eigenvalue of the full system (156 dofs, the dense solve), 1 on 6
+// rotating modes (the default modal basis), 2 on 6 modes + the first axial mode; the *_arnoldi
+// benchmarks: the full system's lowest eigenvalues by shift-invert Arnoldi (the default solver at
+// this size: every eigenvalue up to 1.25 |s| of the 6th).
+//  - hover_point/modal, hover_point_arnoldi: coupled equilibrium (momentum inflow) + stability,
 //    from the undeformed blade;
+//  - collective_sweep_40/threads/modal, collective_sweep_40_arnoldi/threads: 40 collectives 0 to
+//    12 deg on 1 and 2 threads, each point from the undeformed blade;
 //  - collective_sweep_40_continuation/threads/modal: the same sweep by continuation
 //    (analysis::hover_continuation: each equilibrium started from its neighbour's; on 2 threads
 //    the sweep is worked from both ends);
 //  - hover_equilibrium / stability/modal: the two steps of a point apart (the stability at the
-//    8 deg equilibrium);
+//    8 deg equilibrium; modal:3 the full system by Arnoldi);
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
 //    central differences of the residual (counter max_rel_diff: their largest difference
 //    relative to the largest entry).
@@ -39,10 +42,11 @@ analysis::HoverOptions collective(double deg) {
 
 // The stability of a point: full (argument 0), on 6 rotating modes (1, the default modal basis),
 // or on 6 modes + the first axial mode (2, the report's "axial mode used"; finding that mode
-// takes every structural mode, a dense solve: it is the 42nd mode of this blade).
+// takes every structural mode, a dense solve: it is the 42nd mode of this blade); 3: full, Arnoldi.
 analysis::StabilityOptions stability(int variant) {
   analysis::StabilityOptions so;
-  if (variant >= 1) {
+  so.solver = variant == 3 ? analysis::EigenSolver::arnoldi : analysis::EigenSolver::dense;
+  if (variant == 1 || variant == 2) {
     so.method = analysis::StabilityMethod::modal;
     so.modes = 6;
     so.axial_modes = variant == 2 ? 1 : 0;
@@ -50,23 +54,25 @@ analysis::StabilityOptions stability(int variant) {
   return so;
 }
 
-void BM_hover_point(benchmark::State& state) {
-  const analysis::StabilityOptions so = stability(int(state.range(0)));
+void hover_point(benchmark::State& state, int variant) {
+  const analysis::StabilityOptions so = stability(variant);
   for (auto _ : state) {
     const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), so);
     benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
     state.counters["basis"] = h.stability.basis;
+    state.counters["eigenvalues"] = double(h.stability.eigenvalues.size());
   }
 }
+void BM_hover_point(benchmark::State& state) { hover_point(state, int(state.range(0))); }
+void BM_hover_point_arnoldi(benchmark::State& state) { hover_point(state, 3); }
 
 // The sweeps' stability: second argument as stability()'s.
 analysis::StabilityOptions sweep_stability(const benchmark::State& state) { return stability(int(state.range(1))); }
 
-void BM_collective_sweep_40(benchmark::State& state) {
+void collective_sweep_40(benchmark::State& state, const analysis::StabilityOptions& so) {
   std::vector<double> values;
   for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
   const beam::StructuralCase& c = composite_case();
-  const analysis::StabilityOptions so = sweep_stability(state);
   for (auto _ : state) {
     const auto points = analysis::run_sweep(
         values,
@@ -80,6 +86,8 @@ void BM_collective_sweep_40(benchmark::State& state) {
     benchmark::DoNotOptimize(points.back().scalars);
   }
 }
+void BM_collective_sweep_40(benchmark::State& state) { collective_sweep_40(state, sweep_stability(state)); }
+void BM_collective_sweep_40_arnoldi(benchmark::State& state) { collective_sweep_40(state, stability(3)); }
 
 // The same sweep by continuation (analysis::hover_continuation): each equilibrium from the last.
 void BM_collective_sweep_40_continuation(benchmark::State& state) {
@@ -151,18 +159,20 @@ void BM_tangents_fd(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_hover_point)->DenseRange(0, 2)->ArgName("modal")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_hover_point_arnoldi)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_collective_sweep_40)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_collective_sweep_40_arnoldi)->DenseRange(1, 2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_collective_sweep_40_continuation)
     ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_hover_equilibrium)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_stability)->DenseRange(0, 2)->ArgName("modal")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_stability)->DenseRange(0, 3)->ArgName("modal")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_ad)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tangents_fd)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -37,6 +38,11 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
   const auto& ev = h.stability.eigenvalues;
   std::cout << fmt::format("Stability ({} system, {} {}): eigenvalues per rev, least frequency first\n",
                            h.stability.method, h.stability.basis, h.stability.method == "full" ? "dofs" : "modes");
+  if (h.stability.solver == "arnoldi")
+    std::cout << fmt::format("(shift-invert Arnoldi: every eigenvalue with |s| below {:.4g} per rev)\n",
+                             h.stability.complete_below);
+  if (!h.stability.fallback.empty())
+    std::cout << fmt::format("(every eigenvalue by the dense solve: {})\n", h.stability.fallback);
   std::cout << fmt::format("{:>5} {:>6} {:>12} {:>12} {:>10} {:>8} {:>8} {:>8} {:>8}\n", "index", "label", "real",
                            "imag", "zeta", "flap", "lag", "torsion", "axial");
   for (std::size_t i = 0; i < ev.size() && i < kPrintedEigenvalues; ++i) {
@@ -54,9 +60,10 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
 // One hover analysis of the run. An input error that shows only once the blade is built (more
 // axial modes asked for the modal basis than the blade has) comes without a place: it is put at
 // the case's `stability` key that asked for them.
-analysis::HoverAnalysis located_hover_analysis(const BladeRun& run, const analysis::HoverOptions& o) {
+analysis::HoverAnalysis located_hover_analysis(const BladeRun& run, const analysis::HoverOptions& o,
+                                               const analysis::StabilityOptions& so) {
   try {
-    return analysis::hover_analysis(run.structure, o, run.spec.aero.stability);
+    return analysis::hover_analysis(run.structure, o, so);
   } catch (const InputError& e) {
     if (!e.where().file.empty()) throw;
     const YAML::Node stability = run.c.root["stability"];
@@ -76,7 +83,10 @@ analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
 analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::SweepState& state) {
   analysis::HoverOptions o = run.spec.aero.hover;
   if (const auto* start = std::any_cast<analysis::HoverStart>(&state)) o.start = *start;
-  const analysis::HoverAnalysis h = located_hover_analysis(run, o);
+  // the lowest kSweptEigenvalues followed across the sweep: an Arnoldi solve returns at least them
+  analysis::StabilityOptions so = run.spec.aero.stability;
+  so.eigenvalues = std::max(so.eigenvalues, int(kSweptEigenvalues));
+  const analysis::HoverAnalysis h = located_hover_analysis(run, o, so);
   state = analysis::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
   const analysis::HoverResult& e = h.equilibrium;
   const beam::NodeDeflection& t = e.equilibrium.tip;
@@ -99,7 +109,7 @@ int run_hover(const BladeOptions& o) {
 
   spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
                                                                         analysis::StabilityMethod::full ? "full" : "modal");
-  const analysis::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover);
+  const analysis::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover, run.spec.aero.stability);
 
   if (h.equilibrium.max_angle_of_attack_deg > kStallWarningDeg)
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "

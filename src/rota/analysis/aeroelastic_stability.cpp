@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
+#include <Spectra/GenEigsRealShiftSolver.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "rota/analysis/mode_labels.hpp"
@@ -160,6 +162,229 @@ class FieldMass {
   std::vector<Entry> entries_[4];
 };
 
+// The eigenvalues kept (one of each complex pair, Im s >= 0) with the blade-dof half of their
+// first-order eigenvectors, columns in the order of `values`.
+struct Spectrum {
+  Eigen::VectorXcd values;
+  Eigen::MatrixXcd vectors;
+};
+
+// Every eigenvalue of M s^2 + C s + K (scaled: s per rev) from the first-order matrix by dgeev.
+Spectrum dense_spectrum(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, const Eigen::MatrixXd& M) {
+  const int nb = int(K.rows());
+  // M^-1 [K C] by LAPACK's dgesv (partial pivoting, as Eigen's LU; OpenBLAS's kernels are several
+  // times faster at this size)
+  Eigen::MatrixXd KC(nb, 2 * nb);
+  KC.leftCols(nb) = K;
+  KC.rightCols(nb) = C;
+  if (nb > 0) {
+    Eigen::MatrixXd lu = M;
+    std::vector<int> pivots(nb);
+    const int nrhs = 2 * nb;
+    int info = 0;
+    single_threaded_blas();
+    dgesv_(&nb, &nrhs, lu.data(), &nb, pivots.data(), KC.data(), &nb, &info);
+    if (info != 0) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
+  A.topRightCorner(nb, nb).setIdentity();
+  A.bottomRows(nb) = -KC;
+  if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  NonsymmetricEigen es;
+  try {
+    es = nonsymmetric_eigen(A, true, nb);  // the displacement half of each vector
+  } catch (const std::runtime_error& e) {
+    throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
+  }
+  std::vector<int> kept;
+  for (int i = 0; i < 2 * nb; ++i)
+    if (es.values(i).imag() >= 0.0) kept.push_back(i);
+  Spectrum out;
+  out.values.resize(kept.size());
+  out.vectors.resize(nb, kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    out.values(k) = es.values(kept[k]);
+    out.vectors.col(k) = es.vectors.col(kept[k]);
+  }
+  return out;
+}
+
+// (A - sigma I)^-1 of the first-order matrix A = [[0, I], [-M^-1 K, -M^-1 C]] through the n x n
+// pencil P(sigma) = K + sigma C + sigma^2 M: y1 = -P^-1 ((C + sigma M) x1 + M x2), y2 = x1 + sigma y1.
+// Neither A nor M^-1 is formed; one LU of P, then two triangular solves and a product per step.
+class PencilShiftSolve {
+ public:
+  using Scalar = double;
+  PencilShiftSolve(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, const Eigen::MatrixXd& M, double sigma)
+      : n_(K.rows()), sigma_(sigma), CM_(n_, 2 * n_), t_(n_) {
+    CM_.leftCols(n_) = C + sigma * M;
+    CM_.rightCols(n_) = M;
+    lu_.compute(K + sigma * C + sigma * sigma * M);
+  }
+  // False when a pivot vanishes against the largest (relative to round-off): sigma is an eigenvalue
+  // (K singular at sigma = 0: a hinged blade without offset has a zero lag eigenvalue), and the
+  // solve would amplify the round-off in every other direction.
+  bool regular() const {
+    const Eigen::VectorXd d = lu_.matrixLU().diagonal().cwiseAbs();
+    return d.allFinite() && d.minCoeff() > 1e3 * std::numeric_limits<double>::epsilon() * d.maxCoeff();
+  }
+  Eigen::Index rows() const { return 2 * n_; }
+  Eigen::Index cols() const { return 2 * n_; }
+  void set_shift(double) {}  // factored for sigma at construction
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, 2 * n_), x1(x_in, n_);
+    Eigen::Map<Eigen::VectorXd> y1(y_out, n_), y2(y_out + n_, n_);
+    t_.noalias() = CM_ * x;
+    y1 = lu_.solve(t_);
+    y1 = -y1;
+    y2 = x1 + sigma_ * y1;
+  }
+
+ private:
+  Eigen::Index n_;
+  double sigma_;
+  Eigen::MatrixXd CM_;  // [C + sigma M, M]
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  mutable Eigen::VectorXd t_;
+};
+
+// The eigenvalues the Arnoldi solve returns: at least the lowest `eigenvalues` and every one up to
+// max_frequency; by default every one up to 1.25 |s| of the highest of the lowest six modes (a
+// complex pair is a mode, two real eigenvalues an overdamped one: the modal default's six modes
+// and a little above; `modes` itself belongs to the modal method). `kept`: the eigenvalues found (Im s >= 0), ascending |s|, all of them below
+// |s| = complete. Returns the |s| up to which eigenvalues are returned, or a negative value when
+// the ones found do not reach it.
+constexpr int kDefaultModes = StabilityOptions{}.modes;
+
+double returned_limit(const StabilityOptions& o, const std::vector<std::complex<double>>& kept, double complete) {
+  double limit = -1.0;
+  if (o.eigenvalues <= 0 && o.max_frequency <= 0) {
+    int halves = 0;
+    for (const auto& s : kept)
+      if ((halves += s.imag() > 0.0 ? 2 : 1) >= 2 * kDefaultModes) {
+        limit = 1.25 * std::abs(s);
+        break;
+      }
+  } else {
+    if (int(kept.size()) < o.eigenvalues) return -1.0;
+    limit = std::max(o.eigenvalues > 0 ? std::abs(kept[o.eigenvalues - 1]) : 0.0, o.max_frequency);
+  }
+  return limit >= 0.0 && limit < complete ? limit : -1.0;
+}
+
+// How far each returned pair may be from satisfying (s^2 M + s C + K) x = 0: relative to the sizes
+// of the three terms, plus the round-off of the products themselves, eps |K| |x| etc. (what
+// remains of K x for a null vector of K). A check of the factored solves, independent of the
+// iteration's own test: a shift at an eigenvalue spoils them to O(1). The converged pairs come
+// within 1e-11 (the lowest) to 1e-7 (at 200 per rev, where the iteration's tolerance, relative to
+// 1 / |s - sigma|, is loosest) of the terms, their eigenvalues within 1e-10 of the dense ones.
+constexpr double kPencilResidual = 1e-6;
+constexpr double kRoundoff = 1e3 * std::numeric_limits<double>::epsilon();
+
+// The eigenvalues of the scaled pencil returned by StabilityOptions, and all of them, by
+// shift-invert Arnoldi about a real shift: the Ritz values converge from the one nearest sigma
+// outward, so those inside the disk |s - sigma| < r of the farthest converged one are all found
+// (the farthest ring itself may be split: a complex pair cut by nev), and the disk |s| < r - |sigma|
+// is complete. sigma = 0 when K is regular there (the disk is then centred on the origin of the
+// |s| ordering); else a small positive shift, clear of the zero eigenvalue and of the damped
+// (left half-plane) ones. `failure` set: no result; the caller solves densely.
+Spectrum arnoldi_spectrum(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, const Eigen::MatrixXd& M,
+                          const StabilityOptions& o, StabilityResult& out, std::string& failure) {
+  const int n = 2 * int(K.rows());
+  const bool by_default = o.eigenvalues <= 0 && o.max_frequency <= 0;
+  if (n < 8) {
+    failure = "the system is too small for Arnoldi";
+    return {};
+  }
+  const Eigen::MatrixXd Ka = K.cwiseAbs(), Ca = C.cwiseAbs(), Ma = M.cwiseAbs();
+  const int wanted = by_default ? kDefaultModes : std::max(o.eigenvalues, 10);
+  for (const double sigma : {0.0, 0.1, 0.25}) {
+    PencilShiftSolve op(K, C, M, sigma);
+    if (!op.regular()) {
+      failure = fmt::format("the pencil is singular at the shift {:g}", sigma);
+      continue;
+    }
+    bool next_shift = false;
+    // nev counts both members of each pair: about twice the eigenvalues kept, and a margin
+    for (int nev = std::min(n - 2, 2 * wanted + 10);; nev = std::min(n - 2, 2 * nev)) {
+      const int ncv = std::min(n, std::max(2 * nev + 1, 20));
+      Spectra::GenEigsRealShiftSolver<PencilShiftSolve> eigs(op, nev, ncv, sigma);
+      Eigen::VectorXcd lam;
+      Eigen::MatrixXcd Z;
+      try {
+        eigs.init();
+        eigs.compute(Spectra::SortRule::LargestMagn, o.arnoldi_restarts, 1e-12);
+        if (eigs.info() != Spectra::CompInfo::Successful) {
+          failure = fmt::format("Arnoldi did not converge in {} restarts", o.arnoldi_restarts);
+          return {};
+        }
+        lam = eigs.eigenvalues();
+        Z = eigs.eigenvectors();
+      } catch (const std::exception& e) {
+        failure = fmt::format("Spectra failed: {}", e.what());
+        return {};
+      }
+      double nearest = std::numeric_limits<double>::infinity(), farthest = 0.0;
+      for (const auto& l : lam) {
+        nearest = std::min(nearest, std::abs(l - sigma));
+        farthest = std::max(farthest, std::abs(l - sigma));
+      }
+      // an eigenvalue (numerically) at the shift: the solves lose the others' accuracy
+      if (nearest < 1e-6) {
+        failure = fmt::format("an eigenvalue lies at the shift {:g}", sigma);
+        next_shift = true;
+        break;
+      }
+      // the farthest ring less a margin for the Ritz values' own error
+      const double complete = farthest * (1.0 - 1e-6) - std::abs(sigma);
+      std::vector<int> inside;
+      for (int i = 0; i < int(lam.size()); ++i)
+        if (lam(i).imag() >= 0.0 && std::abs(lam(i)) < complete) inside.push_back(i);
+      std::sort(inside.begin(), inside.end(), [&](int a, int b) { return std::abs(lam(a)) < std::abs(lam(b)); });
+      std::vector<std::complex<double>> kept;
+      for (int i : inside) kept.push_back(lam(i));
+      const double limit = returned_limit(o, kept, complete);
+      if (limit < 0.0) {
+        if (nev == n - 2) {
+          failure = "more eigenvalues asked than Arnoldi can give";
+          return {};
+        }
+        continue;  // a larger disk
+      }
+      Spectrum s;
+      std::vector<int> keep;
+      for (int i : inside)
+        if (std::abs(lam(i)) <= limit) keep.push_back(i);
+      s.values.resize(keep.size());
+      s.vectors.resize(K.rows(), keep.size());
+      for (std::size_t j = 0; j < keep.size(); ++j) {
+        const std::complex<double> l = lam(keep[j]);
+        const Eigen::VectorXcd x = Z.col(keep[j]).head(K.rows());
+        // the pencil's own residual: a check of the solves independent of the iteration's
+        const Eigen::VectorXcd kx = K * x, cx = C * x, mx = M * x;
+        const double r = (kx + l * cx + l * l * mx).norm();
+        const double scale = kx.norm() + std::abs(l) * cx.norm() + std::norm(l) * mx.norm();
+        const Eigen::VectorXd ax = x.cwiseAbs();
+        const double floor = (Ka * ax).norm() + std::abs(l) * (Ca * ax).norm() + std::norm(l) * (Ma * ax).norm();
+        if (!(r <= kPencilResidual * scale + kRoundoff * floor)) {
+          failure = fmt::format("an eigenpair at the shift {:g} does not satisfy the pencil (residual {:.1e})", sigma,
+                                scale > 0 ? r / scale : r);
+          next_shift = true;
+          break;
+        }
+        s.values(j) = l;
+        s.vectors.col(j) = x;
+      }
+      if (next_shift) break;
+      out.complete_below = complete;
+      out.shift = sigma;
+      failure.clear();
+      return s;
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 bool StabilityResult::stable() const {
@@ -207,46 +432,30 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
   out.basis = nb;
 
   // first-order form in time scaled by Omega: eigenvalues come out per rev
-  // M^-1 [K C] by LAPACK's dgesv (partial pivoting, as Eigen's LU; OpenBLAS's kernels are several
-  // times faster at this size)
-  Eigen::MatrixXd KC(nb, 2 * nb);
-  KC.leftCols(nb) = Kr / (Om * Om);
-  KC.rightCols(nb) = Cr / Om;
-  if (nb > 0) {
-    Eigen::MatrixXd lu = Mr;
-    std::vector<int> pivots(nb);
-    const int nrhs = 2 * nb;
-    int info = 0;
-    single_threaded_blas();
-    dgesv_(&nb, &nrhs, lu.data(), &nb, pivots.data(), KC.data(), &nb, &info);
-    if (info != 0) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  const Eigen::MatrixXd Ks = Kr / (Om * Om), Cs = Cr / Om;
+  Spectrum sp;
+  const bool arnoldi = o.method == StabilityMethod::full &&
+                       (o.solver == EigenSolver::arnoldi || (o.solver == EigenSolver::automatic && nb > kArnoldiDofs));
+  if (arnoldi) {
+    sp = arnoldi_spectrum(Ks, Cs, Mr, o, out, out.fallback);
+    out.solver = "arnoldi";
   }
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
-  A.topRightCorner(nb, nb).setIdentity();
-  A.bottomRows(nb) = -KC;
-  if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
-  NonsymmetricEigen es;
-  try {
-    es = nonsymmetric_eigen(A, true, nb);  // the displacement half of each vector
-  } catch (const std::runtime_error& e) {
-    throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
+  if (!arnoldi || !out.fallback.empty()) {
+    sp = dense_spectrum(Ks, Cs, Mr);
+    out.solver = "dense";
+    out.complete_below = std::numeric_limits<double>::infinity();
+    out.shift = 0.0;
   }
 
-  // the blade dofs of the kept eigenvectors (one of each pair: Im s >= 0), all at once
-  std::vector<int> kept;
-  for (int i = 0; i < 2 * nb; ++i)
-    if (es.values(i).imag() >= 0.0) kept.push_back(i);
-  Eigen::MatrixXd Vr(nb, kept.size()), Vi(nb, kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    Vr.col(k) = es.vectors.col(kept[k]).real();
-    Vi.col(k) = es.vectors.col(kept[k]).imag();
-  }
+  // the blade dofs of the kept eigenvectors, all at once
+  const Eigen::Index nk = sp.values.size();
+  Eigen::MatrixXd Vr = sp.vectors.real(), Vi = sp.vectors.imag();
   Eigen::MatrixXd Xr, Xi;
   if (o.method == StabilityMethod::full) {
     if (c.identity()) {
       Xr = std::move(Vr), Xi = std::move(Vi);
     } else {
-      Xr.resize(n, kept.size()), Xi.resize(n, kept.size());
+      Xr.resize(n, nk), Xi.resize(n, nk);
       const Eigen::MatrixXd S = rows(c.T, c.s);
       const Eigen::MatrixXd Sr = S * Vr, Si = S * Vi;
       for (std::size_t a = 0; a < c.d.size(); ++a) Xr.row(c.d[a]) = Vr.row(a), Xi.row(c.d[a]) = Vi.row(a);
@@ -256,8 +465,8 @@ StabilityResult aeroelastic_stability(const beam::BladeModel& model, const Eigen
     Xr = b.right * Vr, Xi = b.right * Vi;
   }
   const FieldMass fm(model, t.M);
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const std::complex<double> s = es.values(kept[k]);
+  for (Eigen::Index k = 0; k < nk; ++k) {
+    const std::complex<double> s = sp.values(k);
     Eigenvalue e;
     e.s = s;
     e.frequency_hz = s.imag() * Om / (2.0 * M_PI);

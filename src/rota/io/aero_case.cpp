@@ -77,9 +77,21 @@ analysis::StabilityOptions read_stability(const Fields& f) {
   s.axial_modes = f.integer("axial_modes");
   if (s.axial_modes > 20) f.fail("axial_modes", fmt::format("is {}; at most 20 allowed", s.axial_modes));
   s.structural_damping = f.number("structural_damping");
+  const std::string solver = f.string("solver");
+  s.solver = solver == "dense"     ? analysis::EigenSolver::dense
+             : solver == "arnoldi" ? analysis::EigenSolver::arnoldi
+                                   : analysis::EigenSolver::automatic;
+  s.eigenvalues = f.integer("eigenvalues");
+  s.max_frequency = f.number("max_frequency");
   if (s.method == analysis::StabilityMethod::full) {
     for (const char* k : {"modes", "axial_modes", "structural_damping"})
       if (f.has(k)) f.fail(k, "applies to `method: modal` only");
+    if (s.solver == analysis::EigenSolver::dense)
+      for (const char* k : {"eigenvalues", "max_frequency"})
+        if (f.has(k)) f.fail(k, "applies to the Arnoldi solver only (the dense one gives every eigenvalue)");
+  } else {
+    for (const char* k : {"solver", "eigenvalues", "max_frequency"})
+      if (f.has(k)) f.fail(k, "applies to `method: full` only");
   }
   return s;
 }

@@ -40,6 +40,9 @@ Json hover_result_json(const analysis::HoverAnalysis& h) {
   out["coupled_iterations"] = e.coupled_iterations;
   out["method"] = h.stability.method;
   out["basis"] = h.stability.basis;
+  out["solver"] = h.stability.solver;
+  if (h.stability.solver == "arnoldi") out["complete_below_per_rev"] = h.stability.complete_below;
+  if (!h.stability.fallback.empty()) out["solver_fallback"] = h.stability.fallback;
   out["stable"] = h.stability.stable();
   out["eigenvalues"] = eig;
   return out;

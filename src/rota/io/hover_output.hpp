@@ -10,8 +10,9 @@ namespace rota::io {
 
 // {collective_deg, thrust_coefficient, ct_over_sigma, torque_coefficient, inflow, rotor {solidity,
 // lock_number, chord_over_radius, flap_inertia}, tip, stations, iterations, residual_norm,
-// method, basis, stable, eigenvalues: [{index, label, real_per_rev, imag_per_rev, damping_ratio,
-// frequency_hz, participation}]}.
+// method, basis, solver, complete_below_per_rev (Arnoldi), solver_fallback (when Arnoldi gave
+// way to the dense solve), stable, eigenvalues: [{index, label, real_per_rev, imag_per_rev,
+// damping_ratio, frequency_hz, participation}]}.
 Json hover_result_json(const analysis::HoverAnalysis& h);
 
 // DIR/deflections.csv (as `rota static`) and DIR/eigenvalues.csv: index, label, real_per_rev,

@@ -504,8 +504,18 @@ std::vector<ObjectSchema> build() {
                 opt("axial_modes", T::integer, 0, C::non_negative,
                     "modal: axial modes added to the basis (\"axial mode used\")"),
                 opt("structural_damping", T::number, 0.0, C::non_negative,
-                    "modal: viscous structural damping of every mode, fraction of critical")},
-               ""});
+                    "modal: viscous structural damping of every mode, fraction of critical"),
+                one_of(opt("solver", T::string, "automatic", C::one_of,
+                           "full: `dense` (every eigenvalue), `arnoldi` (the lowest, by shift-invert "
+                           "Arnoldi) or `automatic` (Arnoldi above 60 dynamic dofs)"),
+                       {"automatic", "dense", "arnoldi"}),
+                opt("eigenvalues", T::integer, 0, C::non_negative,
+                    "full, Arnoldi: at least the lowest this many eigenvalues (by |s|)"),
+                opt("max_frequency", T::number, 0.0, C::non_negative,
+                    "full, Arnoldi: every eigenvalue with |s| up to this [per rev]")},
+               "With Arnoldi and neither `eigenvalues` nor `max_frequency`: every eigenvalue up to 1.25 "
+               "times the |s| of the 6th lowest mode (a complex pair, or two real eigenvalues); the dense "
+               "solve when Arnoldi fails (docs/theory-hover.md)."});
   s.push_back({"flight", "Key `flight` of the case: steady level forward flight (NASA CR-4665).",
                {opt("advance_ratio", T::number, 0.3, C::non_negative, "mu = V cos(alpha_R) / (Omega R)"),
                 opt("weight_coefficient", T::number, 0.005, C::positive,

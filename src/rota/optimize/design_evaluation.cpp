@@ -315,7 +315,10 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       ho.start.reset();
       auto hover = [&](const Eigen::VectorXd& y, double* least) {
         const analysis::DesignPoint d = builder_(y);
-        const analysis::HoverAnalysis a = analysis::hover_analysis(d.structure, ho, p.settings.stability);
+        // an Arnoldi solve returns at least the retained modes' band
+        analysis::StabilityOptions so = p.settings.stability;
+        so.max_frequency = std::max(so.max_frequency, hover_band_);
+        const analysis::HoverAnalysis a = analysis::hover_analysis(d.structure, ho, so);
         std::vector<double> re;
         for (const analysis::Eigenvalue& ev : a.stability.eigenvalues)
           if (std::abs(ev.s) <= hover_band_) re.push_back(ev.s.real());

@@ -10,9 +10,9 @@
 //    from the undeformed blade;
 //  - collective_sweep_40/threads/modal, collective_sweep_40_arnoldi/threads: 40 collectives 0 to
 //    12 deg on 1 and 2 threads, each point from the undeformed blade;
-//  - collective_sweep_40_continuation/threads/modal: the same sweep by continuation
-//    (analysis::hover_continuation: each equilibrium started from its neighbour's; on 2 threads
-//    the sweep is worked from both ends);
+//  - collective_sweep_40_continuation/threads/modal, collective_sweep_40_continuation_arnoldi/
+//    threads: the same sweep by continuation (analysis::hover_continuation: each equilibrium
+//    started from its neighbour's; on 2 threads the sweep is worked from both ends);
 //  - hover_equilibrium / stability/modal: the two steps of a point apart (the stability at the
 //    8 deg equilibrium; modal:3 the full system by Arnoldi);
 //  - tangents_ad / tangents_fd: K, C, M at the equilibrium by automatic differentiation against
@@ -90,14 +90,19 @@ void BM_collective_sweep_40(benchmark::State& state) { collective_sweep_40(state
 void BM_collective_sweep_40_arnoldi(benchmark::State& state) { collective_sweep_40(state, stability(3)); }
 
 // The same sweep by continuation (analysis::hover_continuation): each equilibrium from the last.
-void BM_collective_sweep_40_continuation(benchmark::State& state) {
+void collective_sweep_40_continuation(benchmark::State& state, const analysis::StabilityOptions& so) {
   std::vector<analysis::HoverOptions> points;
   for (int i = 0; i < 40; ++i) points.push_back(collective(12.0 * i / 39.0));
-  const analysis::StabilityOptions so = sweep_stability(state);
   for (auto _ : state) {
     const auto r = analysis::hover_continuation(composite_case(), points, so, int(state.range(0)));
     benchmark::DoNotOptimize(r.back().analysis.equilibrium.ct_over_sigma);
   }
+}
+void BM_collective_sweep_40_continuation(benchmark::State& state) {
+  collective_sweep_40_continuation(state, sweep_stability(state));
+}
+void BM_collective_sweep_40_continuation_arnoldi(benchmark::State& state) {
+  collective_sweep_40_continuation(state, stability(3));
 }
 
 struct Equilibrium {
@@ -165,10 +170,19 @@ BENCHMARK(BM_collective_sweep_40)
     ->ArgNames({"threads", "modal"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_collective_sweep_40_arnoldi)->DenseRange(1, 2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_collective_sweep_40_arnoldi)
+    ->DenseRange(1, 2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_collective_sweep_40_continuation)
     ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->ArgNames({"threads", "modal"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_collective_sweep_40_continuation_arnoldi)
+    ->DenseRange(1, 2)
+    ->ArgName("threads")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_hover_equilibrium)->Unit(benchmark::kMillisecond);

@@ -305,8 +305,10 @@ Spectrum arnoldi_spectrum(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, co
       continue;
     }
     bool next_shift = false;
-    // nev counts both members of each pair: about twice the eigenvalues kept, and a margin
-    for (int nev = std::min(n - 2, 2 * wanted + 10);; nev = std::min(n - 2, 2 * nev)) {
+    // nev counts both members of each pair: twice the eigenvalues wanted and a margin (the
+    // default's 1.25 |s| reaches one or two pairs further); a larger one costs more Arnoldi
+    // steps and Schur decompositions of the Hessenberg matrix than it saves restarts
+    for (int nev = std::min(n - 2, 2 * wanted + 4);; nev = std::min(n - 2, 2 * nev)) {
       const int ncv = std::min(n, std::max(2 * nev + 1, 20));
       Spectra::GenEigsRealShiftSolver<PencilShiftSolve> eigs(op, nev, ncv, sigma);
       Eigen::VectorXcd lam;

@@ -201,6 +201,12 @@ def sweep(case, param, values, rota, jobs=2, n_modes=6, vacuum_names=True):
     """Runs the sweep; (points, branches)."""
     with open(case) as f:
         doc = yaml.load(f, Loader=Loader)
+    # the full system by Arnoldi (the default above 60 dofs) gives the lowest eigenvalues only:
+    # enough of them for the branches' candidates
+    st = doc.setdefault("stability", {})
+    if st.get("method", "full") == "full" and st.get("solver") != "dense" and not (
+            {"eigenvalues", "max_frequency"} & set(st)):
+        st["eigenvalues"] = 2 * n_modes + 4
     case_dir = os.path.dirname(os.path.abspath(case))
     with cf.ThreadPoolExecutor(jobs) as ex:
         points = list(ex.map(lambda v: run_point(rota, case_dir, doc, param, v), values))

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -67,6 +68,30 @@ TEST_F(HoverCli, TrimToAThrustCoefficient) {
   EXPECT_EQ(j["basis"], 6);
 }
 
+// The full system by Arnoldi from the case keys: at least the eigenvalues asked, every one below
+// the radius it reports, and the solver named in the result.
+TEST_F(HoverCli, ArnoldiSolverFromTheCaseKeys) {
+  const std::string text = replace(kHover, "method: modal, modes: 6", "method: full, solver: arnoldi, eigenvalues: 8");
+  const Output o = rota("hover " + write("arnoldi.yaml", text) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["method"], "full");
+  EXPECT_EQ(j["solver"], "arnoldi");
+  EXPECT_FALSE(j.contains("solver_fallback"));
+  const auto& ev = j["eigenvalues"];
+  ASSERT_GE(ev.size(), 8u);
+  const double last = std::hypot(ev.back()["real_per_rev"].get<double>(), ev.back()["imag_per_rev"].get<double>());
+  EXPECT_LT(last, j["complete_below_per_rev"].get<double>());
+  const Output d = rota("hover " + write("dense.yaml", replace(text, "solver: arnoldi, eigenvalues: 8", "solver: dense")) +
+                        " --json");
+  ASSERT_EQ(d.code, 0) << d.err;
+  const auto jd = nlohmann::json::parse(d.out);
+  EXPECT_EQ(jd["solver"], "dense");
+  EXPECT_FALSE(jd.contains("complete_below_per_rev"));
+  ASSERT_GT(jd["eigenvalues"].size(), ev.size());
+  for (std::size_t i = 0; i < ev.size(); ++i) EXPECT_EQ(ev[i]["label"], jd["eigenvalues"][i]["label"]) << i;
+}
+
 // The literature's way: chord by c/R, thrust by C_T. And a coupled Newton that cannot converge in
 // the iterations allowed is reported with exit code 3 and the residuals, not as a result.
 TEST_F(HoverCli, NondimensionalInputsAndNonConvergence) {
@@ -106,6 +131,10 @@ TEST_F(HoverCli, BrokenAerodynamicInputsGiveExitCode2AtTheirLine) {
       {"modes_with_full", replace(h, "method: modal", "method: full"), 9, "`method: modal` only"},
       {"bad_method", replace(h, "method: modal", "method: floquet"), 9, "full or modal"},
       {"modes_zero", replace(h, "modes: 6", "modes: 0"), 9, ">= 1"},
+      {"solver_with_modal", replace(h, "modes: 6}", "modes: 6, solver: arnoldi}"), 9, "`method: full` only"},
+      {"count_with_dense", replace(h, "method: modal, modes: 6", "method: full, solver: dense, eigenvalues: 20"), 9,
+       "Arnoldi solver only"},
+      {"bad_solver", replace(h, "method: modal, modes: 6", "method: full, solver: lanczos"), 9, "arnoldi"},
       {"aero_without_blade",
        "rota: 1\nunits: SI\nmaterials: {alu: {E: 7.0e10, nu: 0.3}}\n"
        "sections: {bar: {type: rectangle, width: 0.1, height: 0.02, material: alu}}\n"

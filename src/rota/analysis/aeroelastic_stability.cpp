@@ -248,14 +248,15 @@ class PencilShiftSolve {
   mutable Eigen::VectorXd t_;
 };
 
-// The eigenvalues the Arnoldi solve returns: at least the lowest `eigenvalues` and every one up to
-// max_frequency; by default every one up to 1.25 |s| of the highest of the lowest six modes (a
-// complex pair is a mode, two real eigenvalues an overdamped one: the modal default's six modes
-// and a little above; `modes` itself belongs to the modal method). `kept`: the eigenvalues found (Im s >= 0), ascending |s|, all of them below
-// |s| = complete. Returns the |s| up to which eigenvalues are returned, or a negative value when
-// the ones found do not reach it.
+// The modes the Arnoldi solve returns by default: the modal default's (`modes` itself belongs to
+// the modal method).
 constexpr int kDefaultModes = StabilityOptions{}.modes;
 
+// The eigenvalues the Arnoldi solve returns: at least the lowest `eigenvalues` and every one up to
+// max_frequency; by default every one up to 1.25 |s| of the highest of the lowest kDefaultModes
+// modes (a complex pair is a mode, two real eigenvalues an overdamped one). `kept`: the
+// eigenvalues found (Im s >= 0), ascending |s|, all of them below |s| = complete. Returns the |s|
+// up to which eigenvalues are returned, or a negative value when the ones found do not reach it.
 double returned_limit(const StabilityOptions& o, const std::vector<std::complex<double>>& kept, double complete) {
   double limit = -1.0;
   if (o.eigenvalues <= 0 && o.max_frequency <= 0) {

@@ -1,6 +1,6 @@
 # Two-cell composite hingeless rotor blade: the two-cell blade of the free-vibration study
-# (NASA CR-4665, Figs. 9.3-9.6 and Fig. 7.1; MODEL.md 11.5 case H2; docs/studies.md). The report's
-# baseline (its Table 9.1) is lost, so this is a literature fill-in [L] (MODEL.md 12.1): the
+# (NASA CR-4665, Figs. 9.3-9.6 and Fig. 7.1; the report's case list case H2; docs/studies.md). The report's
+# baseline (its Table 9.1) is lost, so this is a literature fill-in [L]: the
 # BO-105-like soft-in-plane hingeless rotor of composite_blade_single_cell.yaml, with a wider
 # graphite/epoxy box spar split into a front and a rear cell by a vertical web. Units SI.
 #
@@ -14,21 +14,21 @@
 # Each `as4` entry is a 1.0 mm group of plies at one angle (about eight 0.127 mm plies).
 #
 # Non-structural mass: the spar alone weighs 2.1 kg/m, a real blade about 6.3 kg/m (Lock number
-# 5.5 with c = 0.27 m, MODEL.md 12.1). The rest (skin, core, leading-edge weight, trailing edge)
+# 5.5 with c = 0.27 m). The rest (skin, core, leading-edge weight, trailing edge)
 # is the `ballast` ply on the outer face of the front and rear walls: a LUMPED-EQUIVALENT material
 # (density 23,500 kg/m^3, heavier than tungsten; stiffness negligible, E = 0.1 GPa); the blade
 # weighs 6.42 kg/m. The web 10 mm ahead of the box centre puts the shear centre 0.8 mm ahead of
 # the box centre, 0.6 mm ahead of the mass centre.
 #
 # Rotating frequencies at the baseline (rota_study, with Coriolis coupling): 1L 0.77, 1F 1.10,
-# 2F 2.97, 1T 4.07, 2L 4.47, 3F 5.84 /rev (MODEL.md 11.3, the report's two-cell levels: 1L 0.70-0.77,
+# 2F 2.97, 1T 4.07, 2L 4.47, 3F 5.84 /rev (the report's plots, the report's two-cell levels: 1L 0.70-0.77,
 # 1F 1.02-1.15, 2F 2.7-3.4, 1T 3.0-3.8 /rev).
 rota: 1
 units: SI
 title: Two-cell composite hingeless blade (BO-105-like, graphite/epoxy two-cell box spar)
 materials:
   # AS4/3501-6 graphite/epoxy, the values of the Chandra boxes (examples/chandra_cus15.yaml) in SI
-  # (MODEL.md 12.1 suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
+  # (a literature fill-in suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
   as4: {E1: 141.96e9, E2: 9.79e9, G12: 6.00e9, G23: 4.80e9, nu12: 0.30, nu23: 0.34, rho: 1540}
   # Lumped-equivalent non-structural mass (see above): not a real material.
   ballast: {E: 1.0e8, nu: 0.3, rho: 23500}

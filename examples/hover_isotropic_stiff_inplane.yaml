@@ -1,5 +1,5 @@
 # Isotropic hingeless blade in hover, after Hodges and Ormiston (NASA TN D-8192, 1976), the blade
-# the report's hover validation (cases V1-V3) appears to use (MODEL.md 12.1, a literature fill-in):
+# the report's hover validation (cases V1-V3) appears to use (a literature fill-in for the report's lost tables):
 # uniform, untwisted, no precone or offset, rotating frequencies 1.15 (flap), 1.5 (lag) and 5.0
 # (torsion) per rev; Lock number 5, solidity 0.1, c/R = pi/40, a = 2 pi, C_d0 = 0.01. The
 # dimensional values (R = 5 m, 300 rpm, 10 kg/m) only set the scale.

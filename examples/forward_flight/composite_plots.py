@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of cases F1-F5 (MODEL.md 11.5) from the runs of make_composite_results.sh: the two-cell
+"""Plots of cases F1-F5 (the report's case list) from the runs of make_composite_results.sh: the two-cell
 composite blade at mu = 0.3 against its horizontal- and vertical-wall ply angles, tip sweep and
 tip anhedral.
 

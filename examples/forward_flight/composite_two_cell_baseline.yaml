@@ -1,4 +1,4 @@
-# Cases F1-F5 of MODEL.md 11.5 (NASA CR-4665 Chapter X): the two-cell composite hingeless blade
+# Cases F1-F5 of the report's case list (NASA CR-4665 Chapter X): the two-cell composite hingeless blade
 # in forward flight at mu = 0.30 [S: every forward-flight result of Chapters X-XI is at mu = 0.3],
 # propulsive trim, with its ply angles, tip sweep and tip anhedral varied one at a time:
 #   F1 tip lag, flap and torsion response against azimuth: Lambda_h = +-15, Lambda_v = +-15,
@@ -7,7 +7,7 @@
 #      against Lambda_h and Lambda_v (-90 to 90 deg), Lambda_s and Lambda_a;
 #   F5 tip sweep combined with ply orientation: 4/rev hub loads and Floquet damping against the
 #      ply angles at Lambda_s = 0 (this file) and 20 deg (composite_two_cell_sweep20.yaml).
-# The report's baseline data (its Table 10.1) are lost (MODEL.md 12.1); this is ROTA's documented
+# The report's baseline data (its Table 10.1) are lost; this is ROTA's documented
 # literature deck: the blade of examples/hover/composite_two_cell_hover.yaml (cases H6, H7; the
 # blade of the free-vibration study H2, examples/composite_blade_two_cell.yaml: BO-105-like
 # soft-in-plane hingeless rotor, R = 4.91 m, 425 rpm, AS4/3501-6 two-cell box spar 100 x 32 mm,
@@ -29,7 +29,7 @@ units: SI
 title: Two-cell composite hingeless blade (BO-105-like) in forward flight, mu = 0.3, zero ply angle, straight tip
 materials:
   # AS4/3501-6 graphite/epoxy, the values of the Chandra boxes (examples/chandra_cus15.yaml) in SI
-  # (MODEL.md 12.1 suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
+  # (a literature fill-in suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
   as4: {E1: 141.96e9, E2: 9.79e9, G12: 6.00e9, G23: 4.80e9, nu12: 0.30, nu23: 0.34, rho: 1540}
   # Lumped-equivalent non-structural mass (see the blade file named above): not a real material.
   ballast: {E: 1.0e8, nu: 0.3, rho: 23500}

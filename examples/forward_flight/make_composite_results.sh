@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates examples/forward_flight/results/composite/: the two-cell composite blade at mu = 0.3
-# with its ply angles, tip sweep and tip anhedral varied (cases F1-F5 of MODEL.md 11.5), then the
+# with its ply angles, tip sweep and tip anhedral varied (cases F1-F5 of the report's case list), then the
 # plots (composite_plots.py). Needs build/rota; about 2 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")"

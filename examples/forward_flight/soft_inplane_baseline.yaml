@@ -1,13 +1,13 @@
-# ROTA's main job: forward flight of the soft-in-plane hingeless baseline (MODEL.md 11.5, cases
+# ROTA's main job: forward flight of the soft-in-plane hingeless baseline (the report's case list, cases
 # V5, V7, V8, V10): propulsive trim at mu = 0.3, the periodic response by harmonic balance, the
 # 4/rev hub loads and the Floquet stability.
 #
 # The blade is examples/hover/uniform_soft_inplane_baseline.yaml with the tip straight: the UCLA
-# (Friedmann-group) soft-in-plane hingeless baseline of MODEL.md 12.1 [L, "typical literature
+# (Friedmann-group) soft-in-plane hingeless baseline of the literature [L, "typical literature
 # values, to be verified"]: 4 blades, Lock number 5.5, solidity 0.07, a = 2 pi, C_d0 = 0.01,
 # rotating frequencies in vacuo 1L 0.73, 1F 1.12, 1T 5.0 /rev, uniform and untwisted, no precone,
 # no root offset; C_W = 0.005 (C_T / sigma ~ 0.07), f / (pi R^2) = 0.01, the c.g. and the centre of
-# drag at the hub (MODEL.md 12.1: X_FA = X_FC = 0; Z offsets "a fraction of R": 0 here).
+# drag at the hub (literature: X_FA = X_FC = 0; Z offsets "a fraction of R": 0 here).
 # The report's tables are lost; this is a documented literature deck, not the report's blade.
 #
 #   rota trim examples/forward_flight/soft_inplane_baseline.yaml -o out/ff

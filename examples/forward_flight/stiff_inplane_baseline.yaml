@@ -1,6 +1,6 @@
-# The stiff-in-plane variant of soft_inplane_baseline.yaml (MODEL.md 11.5, cases V6, V7, V9, V10):
+# The stiff-in-plane variant of soft_inplane_baseline.yaml (the report's case list, cases V6, V7, V9, V10):
 # the same blade and helicopter with EI_lag raised so that the lag frequency in vacuo is 1.42 per
-# rev (MODEL.md 12.1: "stiff-in-plane variant: omega_L ~ 1.4-1.5/rev, other parameters similar"
+# rev (literature: "stiff-in-plane variant: omega_L ~ 1.4-1.5/rev, other parameters similar"
 # [L]); flap 1.12, torsion 5.04 per rev.
 #
 #   rota floquet examples/forward_flight/stiff_inplane_baseline.yaml -o out/ff_stiff

@@ -1,14 +1,14 @@
-# Case V4 of MODEL.md 11.5 (NASA CR-4665, Figs. 8.7-8.8, Table 8.2): the lag damping (real part of
+# Case V4 of the report's case list (NASA CR-4665, Figs. 8.7-8.8, Table 8.2): the lag damping (real part of
 # 1L) of the single-cell composite blade in hover against C_T/sigma from 0 to 0.10, vertical-wall
 # ply angle Lambda_v = -30 deg (the report's legend: "ver. ply = -30 deg" and two other
 # vertical-wall
-# angles, illegible [S, MODEL.md 11.3]; the three here are -30, 0 and +30 deg). The other angles:
+# angles, illegible [S, the report's plots]; the three here are -30, 0 and +30 deg). The other angles:
 # composite_single_cell_hover.yaml (0 deg) and composite_single_cell_hover_vply_p30.yaml.
 # Results: examples/hover/results/v4/, docs/hover-cases.md.
 #
 # The blade: examples/composite_blade_single_cell.yaml (the single-cell blade of the free-vibration
 # study H1, docs/studies.md; every structural parameter and its source in that file's header: a
-# literature fill-in [L] of MODEL.md 12.1, BO-105-like soft-in-plane hingeless rotor, R = 4.91 m,
+# literature fill-in [L] for the report's lost tables, BO-105-like soft-in-plane hingeless rotor, R = 4.91 m,
 # 425 rpm, AS4/3501-6 graphite/epoxy box spar 90 x 32 mm, lumped non-structural mass, 8 % R tip
 # element; 1L 0.72, 1F 1.10, 2F 2.96, 2L 4.15, 1T 4.38 /rev in vacuo at zero ply angle). The blade
 # definition below is that file's, unchanged except for the title, and the ply angles of the
@@ -16,7 +16,7 @@
 # Layup convention (analysis::with_wall_angles, docs/studies.md): vertical walls Lambda_v = right
 # (leading-edge side) +Lambda_v, left -Lambda_v; horizontal walls Lambda_h = top +Lambda_h,
 # bottom -Lambda_h (ROTA ply angles): fibres of opposite walls parallel in space.
-# Aerodynamics and hover condition [L, MODEL.md 12.1, UCLA-type baseline]: Lock number 5.5 and
+# Aerodynamics and hover condition [L, UCLA-type baseline]: Lock number 5.5 and
 # solidity 0.07 (c = 0.27 m, the BO-105 chord, c/R = 0.055), a = 2 pi, C_d0 = 0.01, C_m0 = 0,
 # x_A = 0 (aerodynamic centre on the elastic axis, the shear centre of the box). The composite
 # blade's own data agree: its non-structural mass was chosen for "Lock number 5.5 with
@@ -36,7 +36,7 @@ units: SI
 title: Single-cell composite hingeless blade in hover (BO-105-like), vertical-wall ply -30 deg
 materials:
   # AS4/3501-6 graphite/epoxy, the values of the Chandra boxes (examples/chandra_cus15.yaml) in SI
-  # (MODEL.md 12.1 suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
+  # (a literature fill-in suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
   as4: {E1: 141.96e9, E2: 9.79e9, G12: 6.00e9, G23: 4.80e9, nu12: 0.30, nu23: 0.34, rho: 1540}
   # Lumped-equivalent non-structural mass (see the blade file named above): not a real material.
   ballast: {E: 1.0e8, nu: 0.3, rho: 23500}

@@ -1,16 +1,16 @@
-# Cases H6 and H7 of MODEL.md 11.5 with the two-cell composite blade in hover, zero ply angle,
+# Cases H6 and H7 of the report's case list with the two-cell composite blade in hover, zero ply angle,
 # straight tip. H6 (NASA CR-4665, Figs. 9.21-9.22, Table 9.1): real and imaginary parts of the
 # hover eigenvalues against the tip sweep, 0-40 deg. H7 (Figs. 9.23-9.29): root loci of 1L, 1F, 1T
 # against the vertical-wall ply angle, and of 1L, 1F, 1T, 2F against the horizontal-wall ply angle
 # at tip sweep 0 (this file) and 20 deg (composite_two_cell_hover_sweep20.yaml) [S: legend
-# "Lambda_s = 0 deg and Lambda_s = 20 deg"]. The report's finding (MODEL.md 11.4, Fig. 9.28): with
+# "Lambda_s = 0 deg and Lambda_s = 20 deg"]. The report's finding (the report's stated trends, Fig. 9.28): with
 # 20 deg of sweep the torsion locus crosses into positive real part for some horizontal-wall ply
 # angles and not for others: ply orientation can remove the sweep-induced instability.
 # Results: examples/hover/results/h6/ and h7/, docs/hover-cases.md.
 #
 # The blade: examples/composite_blade_two_cell.yaml (the two-cell blade of the free-vibration study
 # H2, docs/studies.md; every structural parameter and its source in that file's header: a
-# literature fill-in [L] of MODEL.md 12.1, BO-105-like soft-in-plane hingeless rotor, R = 4.91 m,
+# literature fill-in [L] for the report's lost tables, BO-105-like soft-in-plane hingeless rotor, R = 4.91 m,
 # 425 rpm, AS4/3501-6 graphite/epoxy two-cell box spar 100 x 32 mm with a web, lumped
 # non-structural mass, 8 % R tip element; 1L 0.77, 1F 1.10, 2F 2.97, 1T 4.07, 2L 4.47 /rev in
 # vacuo at zero ply angle). The blade definition below is that file's, unchanged except for the
@@ -18,7 +18,7 @@
 # Layup convention (analysis::with_wall_angles, docs/studies.md): horizontal walls Lambda_h = top
 # +Lambda_h, bottom -Lambda_h; vertical walls Lambda_v = right (leading-edge side) +Lambda_v, left
 # -Lambda_v, web +Lambda_v (ROTA ply angles): fibres of opposite walls parallel in space.
-# Aerodynamics and hover condition [L, MODEL.md 12.1, UCLA-type baseline]: Lock number 5.5 and
+# Aerodynamics and hover condition [L, UCLA-type baseline]: Lock number 5.5 and
 # solidity 0.07 (c = 0.27 m, the BO-105 chord, c/R = 0.055), a = 2 pi, C_d0 = 0.01, C_m0 = 0,
 # x_A = 0 (aerodynamic centre on the elastic axis, the shear centre of the box). The composite
 # blade's own data agree: its non-structural mass was chosen for "Lock number 5.5 with
@@ -46,7 +46,7 @@ units: SI
 title: Two-cell composite hingeless blade in hover (BO-105-like), zero ply angle, straight tip
 materials:
   # AS4/3501-6 graphite/epoxy, the values of the Chandra boxes (examples/chandra_cus15.yaml) in SI
-  # (MODEL.md 12.1 suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
+  # (a literature fill-in suggests nu12 = 0.42; 0.30 is the value of Chandra, Stemple & Chopra 1990).
   as4: {E1: 141.96e9, E2: 9.79e9, G12: 6.00e9, G23: 4.80e9, nu12: 0.30, nu23: 0.34, rho: 1540}
   # Lumped-equivalent non-structural mass (see the blade file named above): not a real material.
   ballast: {E: 1.0e8, nu: 0.3, rho: 23500}

@@ -1,4 +1,4 @@
-# Case V3 of MODEL.md 11.5 (NASA CR-4665, Figs. 8.4-8.6): the effect of the axial mode on the hover
+# Case V3 of the report's case list (NASA CR-4665, Figs. 8.4-8.6): the effect of the axial mode on the hover
 # equilibrium and eigenvalues of the isotropic blade against the collective pitch (0 to 0.4 rad),
 # "analysis with substitution", legend "axial mode not used" (this file) / "axial mode used"
 # (hodges_ormiston_axial_mode_used.yaml, identical but for `axial_modes: 1`).
@@ -6,12 +6,12 @@
 #
 # The blade is that of V1/V2, hodges_ormiston_stiff_inplane.yaml (every parameter and its source
 # there: the Hodges & Ormiston, NASA TN D-8192 (1976), uniform hingeless blade, the literature
-# fill-in [L] of MODEL.md 12.1; flap 1.15, lag 1.5, torsion 5.0 /rev, gamma 5, sigma 0.1,
+# fill-in [L] for the report's lost tables; flap 1.15, lag 1.5, torsion 5.0 /rev, gamma 5, sigma 0.1,
 # c/R = pi/40, a = 2 pi, C_d0 = 0.01). Legible in the report [S]: collective 0.000-0.400 on the
 # x axis, frequencies 0-6 /rev (lag near 1.5, flap, torsion 4-6), real parts +0.20 to -0.40.
-# The stability is solved on a basis of six rotating modes (MODEL.md 9.3: 1L, 1F, 2F, 2L, 1T, 3F in
+# The stability is solved on a basis of six rotating modes (docs/theory-forward-flight.md §3: 1L, 1F, 2F, 2L, 1T, 3F in
 # the report's hover figures [S]) with the axial dofs substituted by their quasi-static solution
-# (MODEL.md 9.1, "substitution" [S]); `axial_modes` adds axial modes to the basis [R].
+# (docs/theory-forward-flight.md §3, "substitution" [S]); `axial_modes` adds axial modes to the basis [R].
 # NOTE: ROTA solves the equilibrium on the full finite-element model whatever `stability` says, so
 # the equilibrium (Fig. 8.4) is the same with and without the axial mode; only the eigenvalues
 # (Figs. 8.5-8.6) differ.

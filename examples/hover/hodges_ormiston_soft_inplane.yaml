@@ -1,13 +1,13 @@
-# Cases V1 and V2 of MODEL.md 11.5, soft in-plane variant (NASA CR-4665, Figs. 8.1-8.3, Table
+# Cases V1 and V2 of the report's case list, soft in-plane variant (NASA CR-4665, Figs. 8.1-8.3, Table
 # 8.1): the isotropic hingeless blade in hover against the collective pitch, 0 to 0.4 rad. V1:
 # the nonlinear equilibrium tip deflections (flap, lag, twist); V2: the imaginary and real parts
 # of the lag, flap and torsion eigenvalues. Results: examples/hover/results/v1_v2/,
 # docs/hover-cases.md.
 #
-# Parameters and their sources. The report's Table 8.1 is lost; legible in the report (MODEL.md
-# 11.3) are only the collective range 0-0.400 (rad) and the frequency levels of Fig. 8.5 (lag near
-# 1.5/rev, flap ~1/rev, torsion 4-6/rev). Everything else is the literature fill-in of MODEL.md
-# 12.1 [L], the uniform hingeless blade of Hodges & Ormiston, NASA TN D-8192 (1976), which those
+# Parameters and their sources. The report's Table 8.1 is lost; legible in the report's
+# plots are only the collective range 0-0.400 (rad) and the frequency levels of Fig. 8.5 (lag near
+# 1.5/rev, flap ~1/rev, torsion 4-6/rev). Everything else is a literature
+# fill-in [L], the uniform hingeless blade of Hodges & Ormiston, NASA TN D-8192 (1976), which those
 # levels identify:
 #   rotating frequencies (in vacuo)  flap 1.15, lag 0.7 (soft variant), torsion 5.0 /rev  [L, H&O]
 #   Lock number gamma = 5, solidity sigma = 0.1, c/R = pi/40, a = 2 pi, C_d0 = 0.01        [L, H&O]
@@ -15,7 +15,7 @@
 #   polar mass radius of gyration k_m = 0.025 R (the `uniform` default)                     [L, H&O]
 #   4 blades (with c/R = pi/40 this gives sigma = 4 c / (pi R) = 0.1)                       [L]
 #   R = 5 m, 300 rpm, 10 kg/m: arbitrary, they only set the scale (every result is per rev or /R)
-#   inflow: uniform momentum inflow solved with the equilibrium (MODEL.md 8.7)              [S]
+#   inflow: uniform momentum inflow solved with the equilibrium (docs/theory-hover.md §2)              [S]
 # The stiff in-plane blade the report's Fig. 8.5 suggests (lag 1.5/rev) is
 # hodges_ormiston_stiff_inplane.yaml.
 #

@@ -1,14 +1,14 @@
-# Case H3 of MODEL.md 11.5, modified torsion frequency (NASA CR-4665, Figs. 9.9-9.10:
+# Case H3 of the report's case list, modified torsion frequency (NASA CR-4665, Figs. 9.9-9.10:
 # "TORSIONAL FREQUENCY = 3.263/REV", tip sweep 0-40 deg, modes 1L, 1F, 2F, 2L, 1T, 3F, "X" markers
 # at the coalescence points, a region labelled "unstable" above zero real part). The report's
-# finding (MODEL.md 11.4): with the first torsion frequency next to the second flap frequency, tip
+# finding (the report's stated trends): with the first torsion frequency next to the second flap frequency, tip
 # sweep couples them into frequency coalescence and instability.
 # Results: examples/hover/results/h3/, docs/hover-cases.md.
 #
 # The blade of uniform_soft_inplane_baseline.yaml (every parameter and its source there: the UCLA
-# soft-in-plane baseline of MODEL.md 12.1 [L], flap 1.12 and lag 0.73 /rev, 4 blades, gamma 5.5,
+# soft-in-plane baseline of the literature [L], flap 1.12 and lag 0.73 /rev, 4 blades, gamma 5.5,
 # sigma 0.07, C_T/sigma 0.07, 8 % R tip) with only GJ changed so that the first torsion
-# frequency in vacuo, tip straight, is the report's 3.263/rev [S, MODEL.md 11.3] (`rota modes`:
+# frequency in vacuo, tip straight, is the report's 3.263/rev [S, the report's plots] (`rota modes`:
 # 1L 0.730, 1F 1.120, 1T 3.263, 2F 3.362, 2L 4.442, 3F 7.457 /rev).
 #
 # Regenerate (script-free):

@@ -1,13 +1,13 @@
-# Case H4 of MODEL.md 11.5, modified torsion frequency (NASA CR-4665, Figs. 9.13-9.14:
+# Case H4 of the report's case list, modified torsion frequency (NASA CR-4665, Figs. 9.13-9.14:
 # "TORSIONAL FREQUENCY = 4.340/REV", tip anhedral -20 to +20 deg, an "unstable" label above zero
 # real part). 4.340/rev is next to the second lag frequency of a soft-in-plane hingeless blade
-# (4.44/rev here), which suggests a lag-torsion coupling study (MODEL.md 11.3, an inference).
+# (4.44/rev here), which suggests a lag-torsion coupling study (the report's plots, an inference).
 # Results: examples/hover/results/h4/, docs/hover-cases.md.
 #
 # The blade of uniform_soft_inplane_baseline.yaml (every parameter and its source there: the UCLA
-# soft-in-plane baseline of MODEL.md 12.1 [L], flap 1.12 and lag 0.73 /rev, 4 blades, gamma 5.5,
+# soft-in-plane baseline of the literature [L], flap 1.12 and lag 0.73 /rev, 4 blades, gamma 5.5,
 # sigma 0.07, C_T/sigma 0.07, 8 % R tip) with only GJ changed so that the first torsion
-# frequency in vacuo, tip straight, is the report's 4.340/rev [S, MODEL.md 11.3] (`rota modes`:
+# frequency in vacuo, tip straight, is the report's 4.340/rev [S, the report's plots] (`rota modes`:
 # 1L 0.730, 1F 1.120, 2F 3.362, 1T 4.340, 2L 4.442, 3F 7.457 /rev).
 # Anhedral: ROTA's `anhedral_deg` is positive UP, as in the report (docs/user-guide.md).
 #

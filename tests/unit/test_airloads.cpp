@@ -1,4 +1,4 @@
-// The aerodynamic loads of one section (quasi-steady Greenberg strip theory, MODEL.md 8.2-8.5)
+// The aerodynamic loads of one section (quasi-steady Greenberg strip theory, docs/theory-hover.md §1)
 // against a hand calculation for a prescribed motion, and the assembled aerodynamic tangents of a
 // swept, drooped, pretwisted blade against central differences of the residual.
 #include <gtest/gtest.h>

@@ -116,7 +116,7 @@ TEST(BladeMotion, RootLoadsOfARigidPitchingBladeAreThePropellerMoment) {
   EXPECT_NEAR(r.force(0), Fx, 1e-9 * Fx);
 }
 
-// The airloads see the control pitch rate as a pitch rate of the section (MODEL 5.24-5.29),
+// The airloads see the control pitch rate as a pitch rate of the section (NASA CR-4665 Eqs. 5.24-5.29),
 // projected on the swept tip's axis by cos(sweep) cos(anhedral).
 TEST(BladeMotion, AirloadsSeeThePitchRate) {
   BladeModel m(swept_case());

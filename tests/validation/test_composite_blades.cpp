@@ -1,4 +1,4 @@
-// The free-vibration trends of the composite blades against MODEL.md 11.4 (NASA CR-4665,
+// The free-vibration trends of the composite blades against the report's stated trends (NASA CR-4665,
 // Chapter IX, cases H1 and H2): the single-cell and two-cell blades of
 // examples/composite_blade_{single_cell,two_cell}.yaml, built as apps/rota_study builds them
 // (analysis::composite_study), with the ply angles of one wall family varied (layup convention:
@@ -96,7 +96,7 @@ const char* kBlades[] = {"composite_blade_single_cell.yaml", "composite_blade_tw
 }  // namespace
 
 // The baseline (zero ply angle) blades are soft-in-plane hingeless blades with the frequency
-// placement of MODEL.md 12.1 (omega_F ~ 1.12, omega_L ~ 0.73, omega_T ~ 3-5 /rev). Hand bounds
+// placement of the literature baseline (omega_F ~ 1.12, omega_L ~ 0.73, omega_T ~ 3-5 /rev). Hand bounds
 // for 1F (single cell): EI = 2.65e4 N m^2, m = 6.34 kg/m, L = 4.714 m give the non-rotating
 // cantilever 3.516 sqrt(EI / m L^4) = 10.2 rad/s = 0.23/rev. Southwell's lower bound adds the
 // rotating string's fundamental (EI = 0), between 1 and 1.03/rev (the rigid mode's Rayleigh
@@ -145,7 +145,7 @@ TEST(CompositeBlades, SingleCellFrequenciesAreEvenInThePlyAngle) {
   }
 }
 
-// MODEL.md 11.4: "horizontal-wall ply angles change the flap and torsion frequencies much more
+// the report's stated trends: "horizontal-wall ply angles change the flap and torsion frequencies much more
 // than vertical-wall ply angles do" (the report's axis spans: torsion about 0.8/rev against
 // 0.1/rev, two-cell blade, Figs. 9.24-9.28). Criterion: the range of 1F and of 1T over Lambda_h is
 // at least 3 times their range over Lambda_v. Justification: the horizontal walls carry nearly
@@ -213,7 +213,7 @@ TEST(CompositeBlades, ZeroSweepAndAnhedralIsTheStraightBlade) {
 // Tip sweep (aft, 0 to 40 deg, tip 8 % R) couples the tip's flap with the blade's torsion: 1T
 // falls steeply (by about a quarter at 40 deg: the swept tip adds pitch inertia that the
 // centrifugal field does not restore) toward 2F, which falls too, while 3F rises; 1L and 1F hardly
-// move. These signs, monotonic over 0..40 deg, are what the test holds (MODEL.md 11.4: sweep
+// move. These signs, monotonic over 0..40 deg, are what the test holds (the report's stated trends: sweep
 // couples flap and torsion and brings 1T toward a flap mode; the report's coalescence needs its
 // aerodynamic loads).
 TEST(CompositeBlades, TipSweepLowersTorsionAndSecondFlapRaisesThirdFlap) {

@@ -1,6 +1,6 @@
 // The shipped forward-flight baselines (examples/forward_flight/, the report's cases V5-V10 with
-// the literature fill-ins of MODEL.md 12.1): the trends of trim against advance ratio that every
-// propulsive trim of a helicopter rotor shows (the report's trim plots are lost, MODEL.md 11.3):
+// the literature fill-ins for the report's lost tables): the trends of trim against advance ratio that every
+// propulsive trim of a helicopter rotor shows (the report's trim plots are lost):
 // the collective and the inflow dip at moderate speed (the induced inflow falls, then the
 // propulsive tilt and the parasite drag take over), the longitudinal cyclic grows forward and the
 // shaft tilts forward with speed; the 4/rev hub loads grow with speed; and the soft-in-plane
@@ -74,7 +74,7 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
 }
 
 // Cases F1-F5 (examples/forward_flight/composite_two_cell_baseline.yaml, the report's Chapter X
-// trends, MODEL.md 11.4): the two-cell composite blade at mu = 0.3, one design change at a time
+// the report's stated trends): the two-cell composite blade at mu = 0.3, one design change at a time
 // (io::with_parameter, as `rota sweep` makes them). "Sweep and ply angle change the 4/rev hub
 // loads substantially, and ply orientation changes stability":
 //  - 20 deg of tip sweep raises the vibration objective by more than 30 % (shipped results: 58 %)
@@ -83,7 +83,7 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
 //  - a horizontal-wall ply angle of 45 deg lowers the objective by more than 10 % (20 %);
 //  - the vertical-wall ply angle moves the lag mode's damping: +15 deg makes 1L unstable, -15 deg
 //    damps it more than the zero-ply blade;
-//  - F5, the report's conclusion (MODEL.md 11.4): ply orientation can remove the sweep-induced
+//  - F5, the report's conclusion (the report's stated trends): ply orientation can remove the sweep-induced
 //    instability: with 20 deg of sweep, a horizontal-wall ply angle of -40 deg makes 2F/1T stable.
 namespace {
 

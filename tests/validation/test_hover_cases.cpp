@@ -1,5 +1,5 @@
-// The hover result cases of the report (MODEL.md 11.5: V1-V4, H3-H7; NASA CR-4665, Chapters VIII
-// and IX) against the qualitative findings of MODEL.md 11.4, with the shipped examples
+// The hover result cases of the report (the report's case list: V1-V4, H3-H7; NASA CR-4665, Chapters VIII
+// and IX) against the report's stated qualitative findings, with the shipped examples
 // examples/hover/*.yaml (parameters and their provenance in each file's header; the plots and
 // tables in examples/hover/results/, docs/hover-cases.md). Each test runs a few points of the
 // shipped sweeps through the C++ API (io::load_case, io::aeroelastic_case,
@@ -333,7 +333,7 @@ TEST(HoverCases, H6TipSweepDestabilizesTheTwoCellBlade) {
   }
 }
 
-// H7 (Figs. 9.26-9.29; MODEL.md 11.4): at 20 deg of sweep the flap-torsion pair of the two-cell
+// H7 (Figs. 9.26-9.29; the report's stated trends): at 20 deg of sweep the flap-torsion pair of the two-cell
 // blade is unstable for horizontal-wall ply angles near zero and stable for others: ply
 // orientation removes the sweep-induced instability. Model, largest real part of the flap and
 // torsion modes between 2 and 6/rev at sweep 20 deg: Lambda_h = -20: -0.163, -10: +0.078,
@@ -355,7 +355,7 @@ TEST(HoverCases, H7HorizontalPlyAngleRemovesTheSweepInducedInstability) {
 }
 
 // H5 (Figs. 9.15-9.20): the single-cell composite blade at C_T/sigma = 0.07 against the ply
-// angles. MODEL.md 11.4: "ply orientation strongly affects blade stability" and "horizontal-wall
+// angles. The report's stated trends: "ply orientation strongly affects blade stability" and "horizontal-wall
 // ply angles change the flap and torsion frequencies much more than vertical-wall ply angles do".
 // Model: the 1T frequency (the most damped mode below 7/rev, real part -1.6 to -1.7: the box
 // spar's small polar inertia) spans 3.80-5.74/rev over Lambda_h = -30, 0, 30 and 3.80-4.15 over

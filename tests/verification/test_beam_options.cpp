@@ -1,4 +1,4 @@
-// The model choices MODEL.md leaves open, run both ways (docs/theory-beam.md): the root clamp
+// The model choices the report leaves open, run both ways (docs/theory-beam.md): the root clamp
 // of the shears (exact: section in its plane, or simple: v' = w' = gamma = 0), warping at the root
 // (restrained or free) and warping at the sweep junction (continuous or independent).
 #include <gtest/gtest.h>

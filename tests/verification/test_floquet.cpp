@@ -1,4 +1,4 @@
-// Floquet stability in forward flight (MODEL.md 9.9) against what is known exactly: at mu = 0 the
+// Floquet stability in forward flight (docs/theory-forward-flight.md §8) against what is known exactly: at mu = 0 the
 // system has constant coefficients and the exponents are the modal eigenvalues; the Liouville
 // identity (sum of the exponents = period average of trace A, tests/data/closed_form.md) for an
 // elastic blade at mu = 0.3; the rigid flapping blade's real part -gamma/16 at any advance ratio;

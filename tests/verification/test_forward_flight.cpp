@@ -1,4 +1,4 @@
-// Forward flight (MODEL.md 9.5-9.8) against its closed-form limits: the hub loads of identical
+// Forward flight (docs/theory-forward-flight.md §5) against its closed-form limits: the hub loads of identical
 // blades hold only p N_b / rev harmonics, the harmonic-balance Jacobian is exact, the trimmed
 // thrust of a stiff untwisted blade on a central flap hinge is the blade-element thrust of its
 // trimmed controls and inflow, and mu -> 0 gives the hover equilibrium of `rota hover`.

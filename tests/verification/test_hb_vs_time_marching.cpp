@@ -1,5 +1,5 @@
 // The harmonic balance against time marching of the same modal equations at the same controls
-// (the independent verification, MODEL.md 9.6): the periodic response that marching
+// (the independent verification, docs/theory-forward-flight.md §6): the periodic response that marching
 // settles on and the one the balance solves for directly must agree: mean thrust within 0.1 %,
 // the N_b/rev hub loads within 2 % of their amplitude, the tip response within 1 % of its range.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The modal basis's axial mode ("axial mode used", MODEL.md 9.1) on a blade whose first axial
+// The modal basis's axial mode ("axial mode used", docs/theory-forward-flight.md §3) on a blade whose first axial
 // mode lies far above its bending and torsion modes: the shipped single-cell composite blade with
 // a 20 deg swept tip (10 + 1 elements, as bench/bench_hover.cpp), whose first axial mode is its
 // 42nd structural mode. A search among the lowest 30 modes used to miss it and leave the basis

@@ -1,5 +1,5 @@
 #pragma once
-// The aerodynamic description of the blade (MODEL.md 8.1): one airfoil along the span, the air
+// The aerodynamic description of the blade (docs/theory-hover.md §1): one airfoil along the span, the air
 // density, and how reverse flow is detected. Inputs only; the strip theory is strip_theory.hpp.
 #include <cmath>
 
@@ -13,7 +13,7 @@ struct Airfoil {
   double ac_offset = 0.0;           // x_A: aerodynamic centre ahead of the elastic axis [L]
 };
 
-// Reverse flow (MODEL.md 8.6): where the air meets the trailing edge first, lift and moment
+// Reverse flow (docs/theory-hover.md §1): where the air meets the trailing edge first, lift and moment
 // vanish and the drag still opposes the blade's motion relative to the air.
 enum class ReverseFlow {
   pointwise,  // at every Gauss point where the chordwise velocity U_eta' < 0 (implicit)
@@ -30,7 +30,7 @@ struct AeroInput {
   bool apparent_mass = true;  // non-circulatory lift and moment (Greenberg); off: circulatory only
 };
 
-// The air the rotor moves through, nondimensional by Omega R (MODEL.md 8.3, 8.7), in the rotating
+// The air the rotor moves through, nondimensional by Omega R (docs/theory-hover.md §1-2), in the rotating
 // hub frame: V_A = Omega R (mu cos psi, -mu sin psi, -lambda(r, psi)), with the linear inflow
 // lambda = lambda0 (1 + kx r/R cos psi + ky r/R sin psi) (kx = ky = 0: uniform).
 struct Inflow {

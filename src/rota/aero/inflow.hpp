@@ -1,5 +1,5 @@
 #pragma once
-// Rotor inflow from momentum theory (MODEL.md 8.7) and the linear (Drees) inflow gradients.
+// Rotor inflow from momentum theory (docs/theory-hover.md §2) and the linear (Drees) inflow gradients.
 namespace rota::aero {
 
 // Uniform momentum inflow lambda = mu tan(alpha) + C_T / (2 sqrt(mu^2 + lambda^2)), by Newton

@@ -1,6 +1,6 @@
 #pragma once
 // Quasi-steady two-dimensional strip theory after Greenberg (C(k) = 1), in the implicit form of
-// MODEL.md 8.2 and 8.5: the loads of one section per unit span from the velocity of its elastic
+// docs/theory-hover.md §1: the loads of one section per unit span from the velocity of its elastic
 // axis relative to the air, resolved in the deformed section frame, and the section's pitch rates.
 // Templated so that the aerodynamic tangents come from automatic differentiation.
 #include <cmath>
@@ -57,7 +57,7 @@ SectionLoads<T> section_loads(const SectionFlow<T>& f, const Airfoil& af, double
     L.lift = L.lift_circulatory + lift_nc;
     L.moment = 2.0 * rho * b * b * UR2 * af.moment_coefficient + xa * L.lift_circulatory + moment_nc;
   }
-  // sin(alpha_A) = -U_zeta / U_R, cos(alpha_A) = U_eta / U_R (MODEL 5.33-5.35): the lift is normal
+  // sin(alpha_A) = -U_zeta / U_R, cos(alpha_A) = U_eta / U_R (NASA CR-4665 Eqs. 5.33-5.35): the lift is normal
   // to the relative wind and the drag along it, also in reverse flow
   const T s = -f.U_zeta / UR, c = f.U_eta / UR;
   // ReverseFlow::none continues the attached-flow lift into the reverse-flow region the way the

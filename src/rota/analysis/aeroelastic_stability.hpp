@@ -1,5 +1,5 @@
 #pragma once
-// Linearized aeroelastic stability about an equilibrium (MODEL.md 9.4, step 2; 9.1; 9.3): the
+// Linearized aeroelastic stability about an equilibrium (docs/theory-hover.md §5; docs/theory-forward-flight.md §3): the
 // blade equations with their airloads linearized there, M x'' + C x' + K x = 0 (K, C, M exact from
 // automatic differentiation, aerodynamic derivatives included), solved as an eigenproblem on the
 // full finite-element system or on a basis of rotating modes, with the axial dofs kept or

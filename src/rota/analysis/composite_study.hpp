@@ -1,5 +1,5 @@
 #pragma once
-// Parametric free-vibration studies of a composite blade (MODEL.md 11.5, cases H1 and H2): the
+// Parametric free-vibration studies of a composite blade (the report's case list, cases H1 and H2): the
 // rotating natural frequencies of the first modes against one parameter (a wall ply angle, the
 // tip sweep or the tip anhedral). The caller gives the blade as a function of the parameter; each
 // mode is followed across the parameter by eigenvector correlation (MAC), outward from a

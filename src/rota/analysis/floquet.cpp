@@ -29,7 +29,7 @@ Eigen::MatrixXd system_matrix(rotor::ModalBlade& blade, const rotor::Controls& u
   const int m = blade.basis().mode_count, na = blade.modes() - m;
   if (na > 0) {
     // The axial coordinates (their natural frequencies far above the modes', tens to hundreds per
-    // rev) follow the modes quasi-statically: x_a = -K_aa^-1 K_ab x_b (MODEL 9.1, substitution;
+    // rev) follow the modes quasi-statically: x_a = -K_aa^-1 K_ab x_b (docs/theory-forward-flight.md §3, substitution;
     // the hover `axial: substitution`), and the modal system is projected on that: T^T (.) T.
     const Eigen::MatrixXd Kaa = ev.K.bottomRightCorner(na, na), Kab = ev.K.bottomLeftCorner(na, m);
     Eigen::MatrixXd T(m + na, m);

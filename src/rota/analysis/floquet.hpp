@@ -1,5 +1,5 @@
 #pragma once
-// Stability in forward flight by Floquet theory (MODEL.md 9.9): the modal equations linearized
+// Stability in forward flight by Floquet theory (docs/theory-forward-flight.md §8): the modal equations linearized
 // about a periodic response y*(psi) with the trim held fixed, M dy'' + C dy' + K dy = 0, in
 // first-order form x' = A(psi) x, x = (dy, dy'), A = [[0, I], [-M^-1 K, -M^-1 C]] (' = d/dpsi);
 // the monodromy matrix Phi(2 pi) by RK4 on the matrix ODE over one period; the characteristic

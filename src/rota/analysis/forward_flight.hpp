@@ -1,5 +1,5 @@
 #pragma once
-// Forward flight (MODEL.md 9.5-9.8): the coupled trim and periodic aeroelastic response of the
+// Forward flight (docs/theory-forward-flight.md §5): the coupled trim and periodic aeroelastic response of the
 // blade by harmonic balance in a basis of its rotating modes, solved together with the trim
 // equations by Newton's method, started from a rigid-blade trim; then the hub loads of the N_b
 // blades by force summation and the tip response.
@@ -67,7 +67,7 @@ struct ForwardFlightResult {
   Convergence convergence;                   // of the last coupled solution (max |f| / forcing or |trim|)
 };
 
-// The vibration objective of MODEL.md 10.4 in its default form: the N_b/rev hub shears and
+// The vibration objective of docs/theory-optimization.md in its default form: the N_b/rev hub shears and
 // moments, nondimensional, J = sqrt(Fx^2 + Fy^2 + Fz^2) + sqrt(Mx^2 + My^2 + Mz^2).
 double vibration_objective(const ForwardFlightResult& r);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Harmonic balance of the modal blade equations (MODEL.md 9.6): the periodic response as a
+// Harmonic balance of the modal blade equations (docs/theory-forward-flight.md §6): the periodic response as a
 // Fourier series with N_h harmonics, the equations sampled at n uniform azimuths and projected on
 // the same harmonics (Galerkin in time, by the trapezoidal rule, exact for trigonometric
 // polynomials of degree < n), with the exact Jacobian with respect to the harmonics from the

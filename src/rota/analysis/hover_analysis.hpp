@@ -1,5 +1,5 @@
 #pragma once
-// One hover point (MODEL.md 9.4): the coupled aeroelastic equilibrium, then the stability of the
+// One hover point (docs/theory-hover.md §4-5): the coupled aeroelastic equilibrium, then the stability of the
 // motion about it. What `rota hover` and `rota sweep` run.
 #include "rota/analysis/aeroelastic_stability.hpp"
 #include "rota/analysis/hover_equilibrium.hpp"

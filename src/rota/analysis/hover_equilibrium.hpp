@@ -1,5 +1,5 @@
 #pragma once
-// Hover (MODEL.md 9.4, step 1): the nonlinear aeroelastic static equilibrium of the blade with
+// Hover (docs/theory-hover.md §4-5, step 1): the nonlinear aeroelastic static equilibrium of the blade with
 // its airloads in the same residual, the uniform inflow from momentum theory solved together
 // with it, and optionally the collective as a further unknown trimmed to a thrust coefficient.
 #include <optional>

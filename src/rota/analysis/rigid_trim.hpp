@@ -1,5 +1,5 @@
 #pragma once
-// The rigid-blade trim that starts the coupled solution (MODEL.md 9.6): blade-element theory of a
+// The rigid-blade trim that starts the coupled solution (docs/theory-forward-flight.md §6): blade-element theory of a
 // centrally hinged rigid blade with linear twist and uniform momentum inflow (Johnson, Helicopter
 // Theory, 5.x), controls for a tip-path plane normal to the shaft. Starting values only: the
 // coupled Newton iteration finishes the trim of the elastic blade.

@@ -1,5 +1,5 @@
 #pragma once
-// The nondimensional rotor parameters of the literature (MODEL.md 8.1, Appendix A) from the
+// The nondimensional rotor parameters of the literature (docs/theory-hover.md §3) from the
 // dimensional blade: solidity, Lock number, chord/radius, and the thrust and torque coefficients
 // of given hub loads.
 #include "rota/beam/blade_model.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The trim equations of forward flight (MODEL.md 9.5) in coefficient form: the mean hub loads
+// The trim equations of forward flight (docs/theory-forward-flight.md §5) in coefficient form: the mean hub loads
 // of the rotor divided by rho pi R^2 (Omega R)^2 (and R for moments), against the helicopter's
 // weight and fuselage drag, and the momentum inflow. Which equations and which unknowns depend
 // on the kind of trim.

@@ -1,5 +1,5 @@
 #pragma once
-// The aerodynamic generalized forces at one point of the elastic axis (MODEL.md 8.3-8.5): the
+// The aerodynamic generalized forces at one point of the elastic axis (docs/theory-hover.md §1): the
 // velocity of the deformed elastic axis relative to the air and the section's pitch rates come
 // from time jets through the same kinematics as the inertia, the strip theory gives the loads per
 // span, and their virtual work through the point's displacement and rotation gives the forces
@@ -11,7 +11,7 @@
 namespace rota::beam {
 
 // The air at a point, element components: velocity V_A and the rate of its rotating-frame
-// components (MODEL 5.15, 5.20), already scaled with the rotor speed.
+// components (NASA CR-4665 Eqs. 5.15, 5.20), already scaled with the rotor speed.
 struct AirAtPoint {
   Vec3<double> velocity{}, rate{};
   bool reverse_region = false;  // inside the a-priori reverse-flow circle
@@ -56,7 +56,7 @@ PointAirloads<T> point_airloads(const Locals<T>& k, const Locals<T>& kd, const L
     // rotation rate of the section about e_x' relative to the rotating frame: e_eta'_dot . e_zeta'
     f.theta_dot += e[1][i].rate() * e[2][i].c0;
     f.theta_ddot += e[1][i].acceleration() * e[2][i].c0 + e[1][i].rate() * e[2][i].rate();
-    // the control pitch rate about i_b, projected on the section axis (MODEL 5.24-5.29)
+    // the control pitch rate about i_b, projected on the section axis (NASA CR-4665 Eqs. 5.24-5.29)
     f.theta_dot += p.pitch_rate * p.pitch_axis[i] * e[0][i].c0;
     f.theta_ddot += p.pitch_acceleration * p.pitch_axis[i] * e[0][i].c0 + p.pitch_rate * p.pitch_axis[i] * e[0][i].rate();
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Moderate-deflection beam kinematics, kept exact (MODEL.md 5.5, items 1-3): from the local
+// Moderate-deflection beam kinematics, kept exact (docs/theory-beam.md §2): from the local
 // values of the fields at a point of the elastic axis to the Euler angles of the deformed
 // triad, the axial strain, the curvatures and the twist, and the deformed triad itself.
 // Everything is templated on the scalar so that derivatives come from automatic differentiation.
@@ -67,7 +67,7 @@ Deformation<T> deformation(const Locals<T>& k, double beta, double tau0) {
 
   const T ca = cos(d.theta_x), sa = sin(d.theta_x);
   const T cz = cos(d.theta_zeta), sz = sin(d.theta_zeta);
-  // [kappa] = ([T_dc]_x + [T_dc][K0]) [T_dc]^T, in closed form (MODEL 5.5 item 3)
+  // [kappa] = ([T_dc]_x + [T_dc][K0]) [T_dc]^T, in closed form (docs/theory-beam.md §2)
   d.twist = tx_x - tz_x * s_eta + tau0 * c_eta * cz;
   d.kappa_eta = -(te_x * ca + tz_x * sa * c_eta + tau0 * (-ca * sz + sa * s_eta * cz));
   d.kappa_zeta = -te_x * sa + tz_x * ca * c_eta + tau0 * (sa * sz + ca * s_eta * cz);

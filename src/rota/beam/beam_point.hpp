@@ -22,7 +22,7 @@ struct PointData {
   Vec3<double> omega{};    // rotor angular velocity, element components
   Vec3<double> force{};    // applied distributed force per length, element components
   // Motion of the element frame beyond the steady spin: the blade pitching at theta_p(t) about
-  // i_b through the root (MODEL 4.3), element components; all zero at constant pitch.
+  // i_b through the root (docs/theory-beam.md §1), element components; all zero at constant pitch.
   Vec3<double> omega_dot{};             // rate of the components of omega (= angular acceleration)
   Vec3<double> accel_offset{};          // a_root - omega x (omega x root) - omega_dot x root
   Vec3<double> velocity_offset{};       // v_root - omega x root = -theta_p_dot i_b x root
@@ -42,7 +42,7 @@ std::array<T, 8> section_strains(const Locals<T>& k, const PointData& p) {
   s[1] = k[kLge];
   s[2] = k[kLgz];
   s[3] = kt;
-  // bending of the section = curvature of the tangent triad less the shear gradient (MODEL 5.4)
+  // bending of the section = curvature of the tangent triad less the shear gradient (docs/theory-beam.md §2-3)
   s[4] = -(d.kappa_eta - k[kLgzx] - p.tau0 * k[kLge]);
   s[5] = d.kappa_zeta - k[kLgex] + p.tau0 * k[kLgz];
   s[6] = k[kLax];
@@ -127,7 +127,7 @@ SectionMotion<T> section_motion(const Locals<T>& k, const Locals<T>& kd, const L
 }
 
 // The d'Alembert force and moment (about the hub centre) of the section per unit span, element
-// components: -integral of rho a and of rho X x a over the section (force summation, MODEL 9.7).
+// components: -integral of rho a and of rho X x a over the section (force summation, docs/theory-forward-flight.md §2).
 template <typename T>
 std::pair<Vec3<T>, Vec3<T>> section_inertia_loads(const SectionMotion<T>& m, const BeamSection& s) {
   const SectionMass M = section_mass(s);

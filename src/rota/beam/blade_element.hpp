@@ -1,6 +1,6 @@
 #pragma once
 // One beam element of the blade mesh: geometry, Gauss-point data, its local dofs' places in the
-// full dof vector, and its residual and tangents in local dofs (MODEL.md 7.2).
+// full dof vector, and its residual and tangents in local dofs (docs/theory-beam.md §5).
 #include <Eigen/Dense>
 #include <array>
 #include <vector>

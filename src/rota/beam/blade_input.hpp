@@ -45,7 +45,7 @@ struct RootInput {
   bool hingeless() const { return !flap_hinge && !lag_hinge; }
 };
 
-// Choices MODEL.md leaves open (docs/theory-beam.md).
+// Choices the report leaves open (docs/theory-beam.md).
 struct ModelOptions {
   bool exact_root_shear = true;      // clamp: section stays in its plane (v' = gamma); false: v' = gamma = 0
   bool restrained_root_warping = true;  // alpha = 0 at the root; false: warping free at the root

@@ -2,7 +2,7 @@
 // The finite-element model of one rotating blade: the mesh of beam elements along the elastic
 // axis (straight part + swept tip), the global degrees of freedom with the root constraints, and
 // the one residual R(q, q_dot, q_ddot) = 0 of its equations of motion in the rotating frame, with
-// its exact tangents from automatic differentiation (MODEL.md 7).
+// its exact tangents from automatic differentiation (docs/theory-beam.md §5).
 #include <Eigen/Dense>
 #include <array>
 #include <vector>
@@ -46,7 +46,7 @@ struct PitchMotion {
 };
 
 // The loads the blade applies to the hub, by force summation of its distributed inertial
-// (d'Alembert), aerodynamic and applied loads along the deformed blade (MODEL.md 9.7-9.8):
+// (d'Alembert), aerodynamic and applied loads along the deformed blade (docs/theory-forward-flight.md §2):
 // force and moment about the hub centre, rotating hub frame components.
 struct RootLoads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();

@@ -1,4 +1,4 @@
-// The blade's control pitch as a motion of its frame (MODEL.md 4.3): the blade turns about i_b
+// The blade's control pitch as a motion of its frame (docs/theory-beam.md §1): the blade turns about i_b
 // through its root, which stays fixed in the rotating hub frame. Updates the frame-dependent
 // geometry of every element and point, and the frame's angular velocity and acceleration.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The frame transformations of MODEL.md 4.2, convention {new triad} = [T]{old triad}: a vector's
+// The frame transformations of docs/theory-beam.md §1, convention {new triad} = [T]{old triad}: a vector's
 // components transform as a_new = T a_old. Templated so that they can carry derivatives.
 #include <array>
 #include <cmath>
@@ -43,7 +43,7 @@ Mat3<T> to_scalar(const Mat3<double>& a) {
   return t;
 }
 
-// Undeformed curvilinear <- element: pretwist beta about e_x (MODEL 4.2.5).
+// Undeformed curvilinear <- element: pretwist beta about e_x (docs/theory-beam.md §1).
 template <typename T>
 Mat3<T> pretwist_rotation(const T& beta) {
   using std::cos, std::sin;

@@ -1,5 +1,5 @@
 #pragma once
-// The swept-tip junction (MODEL.md 7.4): the dofs of the tip element's inboard node, in the tip
+// The swept-tip junction (docs/theory-beam.md §6): the dofs of the tip element's inboard node, in the tip
 // frame, as an exact nonlinear function of the junction node's dofs in the straight blade's frame.
 // The junction is a rigid joint: the tip's deformed triad is the straight part's end triad
 // turned by the same finite rotation. Templated so that its Jacobian and Hessian come from AD.

@@ -1,5 +1,5 @@
 #pragma once
-// The flight condition and the rotor controls of forward flight (MODEL.md 8.7, 9.5): the advance
+// The flight condition and the rotor controls of forward flight (docs/theory-hover.md §2; docs/theory-forward-flight.md §5): the advance
 // ratio, the helicopter the rotor carries (weight, parasite drag, centre of gravity), and the trim
 // variables theta_0, theta_1c, theta_1s, alpha_R and lambda.
 #include <cmath>
@@ -35,7 +35,7 @@ enum class TrimKind {
 
 // The helicopter of a propulsive trim, nondimensional: C_W = W / (rho pi R^2 (Omega R)^2),
 // f / (pi R^2) the equivalent flat-plate area of the fuselage, offsets from the hub centre in R
-// (x aft along the shaft-normal direction, z up along the shaft: MODEL 9.5).
+// (x aft along the shaft-normal direction, z up along the shaft: docs/theory-forward-flight.md §5).
 struct Helicopter {
   double weight_coefficient = 0.005;
   double flat_plate_area_ratio = 0.01;

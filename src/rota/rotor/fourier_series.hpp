@@ -1,5 +1,5 @@
 #pragma once
-// A periodic response in azimuth as a Fourier series (MODEL.md 9.6):
+// A periodic response in azimuth as a Fourier series (docs/theory-forward-flight.md §6):
 // y(psi) = a_0 + sum_{n=1}^{N_h} (a_nc cos n psi + a_ns sin n psi), with its psi-derivatives.
 #include <Eigen/Dense>
 #include <cmath>

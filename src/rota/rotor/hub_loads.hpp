@@ -1,5 +1,5 @@
 #pragma once
-// Rotor hub loads by force summation (MODEL.md 9.8): one blade's root loads over a revolution,
+// Rotor hub loads by force summation (docs/theory-forward-flight.md §4): one blade's root loads over a revolution,
 // turned into the nonrotating hub frame and summed over N_b identical blades at
 // psi_k = psi + 2 pi (k - 1) / N_b; their mean and harmonics. Fixed hub frame: x aft (over the
 // tail, psi = 0), y toward the advancing side (psi = 90 deg), z up along the shaft.

@@ -1,5 +1,5 @@
 #pragma once
-// The blade equations in a basis of its rotating modes (MODEL.md 9.3, 9.6): q = q_ref + Phi y with
+// The blade equations in a basis of its rotating modes (docs/theory-forward-flight.md §3, §6): q = q_ref + Phi y with
 // the modes in vacuo about a reference equilibrium, the full nonlinear residual (structure,
 // inertia, airloads) evaluated at the physical state and projected, and its exact derivatives
 // from the same automatic differentiation. Time is the azimuth psi = Omega t, so the modal
@@ -20,7 +20,7 @@ struct ModalBasisOptions {
   // The axial dofs as coordinates of their own besides the modes. A modal basis alone is linear
   // in the modal coordinates: a flap rotation of the blade then stretches it (the foreshortening
   // u = -1/2 int w'^2 is quadratic), and EA turns that into a spurious tension. With the axial
-  // dofs free the axial equations are satisfied exactly (MODEL 9.1, the axial dof kept).
+  // dofs free the axial equations are satisfied exactly (docs/theory-forward-flight.md §3, the axial dof kept).
   bool axial_dofs = true;
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Modulus- and mass-weighted section constants of the beam model (MODEL.md 5.7), by quadrature.
+// Modulus- and mass-weighted section constants of the beam model (docs/theory-section.md §9), by quadrature.
 // eta = x2 (chordwise), zeta = x3 (flapwise); Q is the reduced 3x3 stiffness coupling the axial
 // strain with the two transverse shears (zero in-plane stresses), Psi the out-of-plane warping
 // per unit twist rate. Definitions: docs/theory-section.md.

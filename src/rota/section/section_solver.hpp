@@ -32,7 +32,7 @@ struct SectionResult {
   // Nodal warping displacements (n_nodes x 3: u1, u2, u3) at the section for each unit stress
   // resultant of the order above (the central Saint-Venant solution).
   std::array<Eigen::MatrixX3d, 6> warping;
-  // Named modulus- and mass-weighted constants of the beam model (MODEL.md 5.7).
+  // Named modulus- and mass-weighted constants of the beam model (docs/theory-section.md §9).
   std::map<std::string, double> constants;
   int node_count = 0;
   int element_count = 0;

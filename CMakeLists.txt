@@ -27,13 +27,16 @@ find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 # CHOLMOD (SuiteSparse) factors the section solver's warping stiffness.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_package(LAPACK REQUIRED)  # dgeev for the stability eigenproblems (threaded OpenBLAS via Debian's alternatives, one thread per call: core/blas_threads.hpp)
+find_package(LAPACK REQUIRED)  # dgeev for the stability eigenproblems (threaded OpenBLAS via Debian's alternatives, one thread per call: numerics/blas_threads.hpp)
 
 configure_file(src/rota/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rota/core/version.hpp @ONLY)
 
 # One library holds all the physics and I/O; the program and the tests link it.
 file(GLOB_RECURSE ROTA_LIB_SOURCES CONFIGURE_DEPENDS src/rota/*.cpp)
 add_library(rota_lib STATIC ${ROTA_LIB_SOURCES})
+# GCC 12 at -O3 reports a use-after-free inside Spectra's UpperHessenbergEigen (Eigen's aligned_free,
+# inlined): a known false positive of -Wuse-after-free in system headers.
+set_source_files_properties(src/rota/hover/aeroelastic_stability.cpp PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
 target_include_directories(rota_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(rota_lib PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(rota_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog NLopt::nlopt_cxx
@@ -47,16 +50,33 @@ target_link_libraries(rota PRIVATE rota_lib CLI11::CLI11)
 if(ROTA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB_RECURSE ROTA_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(rota_tests ${ROTA_TEST_SOURCES})
-  target_link_libraries(rota_tests PRIVATE rota_lib GTest::gtest GTest::gtest_main)
-  target_compile_definitions(rota_tests PRIVATE
-    ROTA_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
-    ROTA_EXAMPLES="${CMAKE_SOURCE_DIR}/examples"
-    ROTA_EXE="$<TARGET_FILE:rota>")
-  add_dependencies(rota_tests rota)
   include(GoogleTest)
-  gtest_discover_tests(rota_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # One test program per folder of tests/, its tests labelled by the folder, so that a quick loop
+  # runs one kind: ctest -L unit | cli | verification | validation | optimization | layout.
+  foreach(kind unit cli verification validation optimization)
+    file(GLOB ROTA_TEST_SOURCES CONFIGURE_DEPENDS tests/${kind}/*.cpp)
+    add_executable(rota_${kind}_tests ${ROTA_TEST_SOURCES})
+    target_include_directories(rota_${kind}_tests PRIVATE tests)
+    target_link_libraries(rota_${kind}_tests PRIVATE rota_lib GTest::gtest GTest::gtest_main)
+    target_compile_definitions(rota_${kind}_tests PRIVATE
+      ROTA_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+      ROTA_EXAMPLES="${CMAKE_SOURCE_DIR}/examples"
+      ROTA_EXE="$<TARGET_FILE:rota>")
+    add_dependencies(rota_${kind}_tests rota)
+    gtest_discover_tests(rota_${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${kind})
+  endforeach()
+  # The source tree's own rules: includes that run down the layers (docs/architecture.md).
+  add_test(NAME Layout.IncludesRunDownTheLayers
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Layout.IncludesRunDownTheLayers PROPERTIES LABELS layout)
+  # The shipped results (examples/*/results) against fresh runs (bash scripts/make-results.sh
+  # regenerates them).
+  foreach(set forward_flight_soft forward_flight_stiff hover_h3 optimization)
+    add_test(NAME Regression.ShippedResults.${set}
+             COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression/check_shipped_results.py
+                     $<TARGET_FILE:rota> ${CMAKE_SOURCE_DIR} ${set})
+    set_tests_properties(Regression.ShippedResults.${set} PROPERTIES LABELS regression TIMEOUT 600)
+  endforeach()
 endif()
 
 if(ROTA_BUILD_BENCH)

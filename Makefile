@@ -12,7 +12,7 @@ build:  ## configure and build in ./build (Release)
 test:  ## build and run the whole test suite (what .ci/run does)
 	bash scripts/run-tests.sh
 
-run:  ## build and run the section analysis of the Chandra CUS box
+run:  ## build rota and run the shipped examples (forward flight, section, modes, hover, optimization)
 	bash scripts/run-example.sh
 
 bench: build  ## run every benchmark program built from bench/*.cpp

@@ -9,7 +9,7 @@
 //    solves of one Lanczos step (L^-T, then L^-1);
 //  - band_triangular_solves/<kernel>/n: those two solves alone.
 // Run with --benchmark_repetitions=5 and compare the medians (the choice is recorded at the top
-// of src/rota/analysis/banded_solver.cpp).
+// of src/rota/numerics/banded_solver.cpp).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -17,13 +17,13 @@
 #include <random>
 #include <vector>
 
-#include "rota/analysis/banded_solver.hpp"
+#include "rota/numerics/banded_solver.hpp"
 
 namespace {
 
-using rota::analysis::BandedLU;
-using rota::analysis::BandKernel;
-using rota::analysis::SymmetricBand;
+using rota::numerics::BandedLU;
+using rota::numerics::BandKernel;
+using rota::numerics::SymmetricBand;
 
 constexpr int kBand = 22;
 

@@ -14,12 +14,12 @@
 // on one core.
 #include <benchmark/benchmark.h>
 
-#include "rota/analysis/free_vibration.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/section_link.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
 #include "rota/section/section_spec.hpp"
+#include "rota/structure/free_vibration.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 namespace {
 
@@ -56,9 +56,9 @@ beam::BeamSection strip_section() {
 void run(benchmark::State& state, const beam::StructuralCase& c) {
   const beam::BladeModel model(c);
   for (auto _ : state) {
-    analysis::ModesOptions o;
+    structure::ModesOptions o;
     o.count = 10;
-    const analysis::ModesResult r = analysis::solve_modes(model, o);
+    const structure::ModesResult r = structure::solve_modes(model, o);
     benchmark::DoNotOptimize(r.modes.front().frequency_hz);
   }
   state.counters["dofs"] = model.dofs();
@@ -96,7 +96,7 @@ void BM_elastica_16(benchmark::State& state) {
   c.loads.tip_force = Eigen::Vector3d(0.0, 0.0, 1.0);  // P L^2 / EI = 1
   const beam::BladeModel model(c);
   for (auto _ : state) {
-    const analysis::StaticResult r = analysis::solve_static(model);
+    const structure::StaticResult r = structure::solve_static(model);
     benchmark::DoNotOptimize(r.tip.u3);
   }
   state.counters["dofs"] = model.dofs();

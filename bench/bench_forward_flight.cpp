@@ -39,13 +39,13 @@
 #include <functional>
 #include <iterator>
 
-#include "rota/analysis/flight_sensitivity.hpp"
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/forward_flight.hpp"
-#include "rota/analysis/time_marching.hpp"
-#include "rota/io/aero_case.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
+#include "rota/flight/flight_sensitivity.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/flight/forward_flight.hpp"
+#include "rota/flight/time_marching.hpp"
+#include "rota/input/aero_case.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
 
 namespace {
 
@@ -53,46 +53,46 @@ using namespace rota;
 
 // The benchmark blade from a case of the two-cell blade's file: 10 straight elements, the
 // forward-flight baseline's aerodynamics.
-beam::StructuralCase benchmark_blade(const io::Case& file) {
-  io::BladeSpec spec = io::required_blade(file);
+beam::StructuralCase benchmark_blade(const input::Case& file) {
+  input::BladeSpec spec = input::required_blade(file);
   spec.blade.elements = 10;
-  beam::StructuralCase s = io::structural_case(file, spec);
-  io::AeroSpec a;
+  beam::StructuralCase s = input::structural_case(file, spec);
+  input::AeroSpec a;
   a.aero.enabled = true;
   a.aero.airfoil.lift_slope = 2.0 * M_PI;
   a.aero.airfoil.drag_coefficient = 0.01;
   a.solidity = 0.07;
   a.lock_number = 5.5;
-  io::enable_aero(s, a);
+  input::enable_aero(s, a);
   return s;
 }
 
 const beam::StructuralCase& composite_case() {
   static const beam::StructuralCase c =
-      benchmark_blade(io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml"));
+      benchmark_blade(input::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml"));
   return c;
 }
 
-rotor::FlightCondition propulsive() {
-  rotor::FlightCondition fc;
+flight::FlightCondition propulsive() {
+  flight::FlightCondition fc;
   fc.advance_ratio = 0.3;
-  fc.trim = rotor::TrimKind::propulsive;
+  fc.trim = flight::TrimKind::propulsive;
   fc.helicopter.weight_coefficient = 0.005;
   fc.helicopter.flat_plate_area_ratio = 0.01;
   return fc;
 }
 
-analysis::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6) {
-  analysis::ForwardFlightOptions o;
+flight::ForwardFlightOptions options(bool axial_dofs, int harmonics = 6) {
+  flight::ForwardFlightOptions o;
   o.basis.modes = 8;
   o.basis.axial_dofs = axial_dofs;
   o.harmonics = harmonics;
   return o;
 }
 
-const analysis::ForwardFlightResult& trimmed() {
-  static const analysis::ForwardFlightResult r =
-      analysis::solve_forward_flight(composite_case(), propulsive(), options(true));
+const flight::ForwardFlightResult& trimmed() {
+  static const flight::ForwardFlightResult r =
+      flight::solve_forward_flight(composite_case(), propulsive(), options(true));
   return r;
 }
 
@@ -102,32 +102,31 @@ const analysis::ForwardFlightResult& trimmed() {
 // foreshortening with its EA: neither the trim nor the response at given controls converges).
 struct FlightCase {
   beam::StructuralCase structure;
-  rotor::FlightCondition condition;
+  flight::FlightCondition condition;
 };
 const FlightCase& soft_case() {
   static const FlightCase c = [] {
-    const io::Case file =
-        io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/forward_flight/soft_inplane_baseline.yaml");
-    const io::BladeSpec spec = io::required_blade(file);
-    return FlightCase{io::aeroelastic_case(file, spec), *spec.flight.flight};
+    const input::Case file =
+        input::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/forward_flight/soft_inplane_baseline.yaml");
+    const input::BladeSpec spec = input::required_blade(file);
+    return FlightCase{input::aeroelastic_case(file, spec), *spec.flight.flight};
   }();
   return c;
 }
-const analysis::ForwardFlightResult& soft_trimmed() {
-  static const analysis::ForwardFlightResult r =
-      analysis::solve_forward_flight(soft_case().structure, soft_case().condition, options(true));
+const flight::ForwardFlightResult& soft_trimmed() {
+  static const flight::ForwardFlightResult r =
+      flight::solve_forward_flight(soft_case().structure, soft_case().condition, options(true));
   return r;
 }
 
 void BM_trim(benchmark::State& state) {
-  analysis::ForwardFlightResult r;
-  const analysis::ForwardFlightOptions o = options(true, 6);
-  analysis::set_flight_threads(int(state.range(0)));
+  flight::ForwardFlightResult r;
+  flight::ForwardFlightOptions o = options(true, 6);
+  o.threads = int(state.range(0));
   for (auto _ : state) {
-    r = analysis::solve_forward_flight(composite_case(), propulsive(), o);
+    r = flight::solve_forward_flight(composite_case(), propulsive(), o);
     benchmark::DoNotOptimize(r.hub.mean(2));
   }
-  analysis::set_flight_threads(1);
   state.counters["iterations"] = r.iterations;
   state.counters["coordinates"] = r.blade->modes();
   state.counters["ct_over_sigma"] = r.ct_over_sigma;
@@ -135,17 +134,16 @@ void BM_trim(benchmark::State& state) {
 }
 
 void BM_floquet(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed();
-  rotor::ModalBlade blade = *t.blade;
-  analysis::FloquetOptions o;
+  const flight::ForwardFlightResult& t = trimmed();
+  flight::ModalBlade blade = *t.blade;
+  flight::FloquetOptions o;
   o.coefficient_samples = 24;
-  analysis::set_flight_threads(int(state.range(0)));
-  analysis::FloquetResult r;
+  o.threads = int(state.range(0));
+  flight::FloquetResult r;
   for (auto _ : state) {
-    r = analysis::floquet_stability(blade, t.controls, t.condition.advance_ratio, t.response, o);
+    r = flight::floquet_stability(blade, t.controls, t.condition.advance_ratio, t.response, o);
     benchmark::DoNotOptimize(r.exponents.front().s);
   }
-  analysis::set_flight_threads(1);
   state.counters["steps"] = r.steps_per_rev;
   state.counters["evaluations"] = r.evaluations;
   state.counters["least_damped_re"] = r.exponents.front().s.real();
@@ -153,12 +151,12 @@ void BM_floquet(benchmark::State& state) {
 
 // The 4/rev hub loads (cos and sin of the six components) and their error against a reference,
 // relative to the reference's 4/rev amplitude (2-norm over all twelve numbers).
-Eigen::Matrix<double, 12, 1> four_per_rev(const rotor::HubLoads& h) {
+Eigen::Matrix<double, 12, 1> four_per_rev(const flight::HubLoads& h) {
   Eigen::Matrix<double, 12, 1> v;
   v << h.harmonic(4).cosine, h.harmonic(4).sine;
   return v;
 }
-double relative_error(const rotor::HubLoads& h, const Eigen::Matrix<double, 12, 1>& ref) {
+double relative_error(const flight::HubLoads& h, const Eigen::Matrix<double, 12, 1>& ref) {
   // forces and moments on one scale: the moments over R
   const double R = soft_case().structure.rotor.radius;
   Eigen::Matrix<double, 12, 1> w = Eigen::Matrix<double, 12, 1>::Ones();
@@ -167,28 +165,28 @@ double relative_error(const rotor::HubLoads& h, const Eigen::Matrix<double, 12, 
 }
 
 struct BalanceRun {
-  rotor::HubLoads hub;
-  rotor::Controls controls;
+  flight::HubLoads hub;
+  flight::Controls controls;
   int iterations = 0;
 };
 
 // The balance at the controls of the trim (only the inflow, from momentum, as trim variable).
-BalanceRun balance(rotor::ModalBlade& blade, int harmonics, double tolerance = 1e-9) {
-  const analysis::ForwardFlightResult& t = soft_trimmed();
-  rotor::FlightCondition fc = t.condition;
-  fc.trim = rotor::TrimKind::controls;
+BalanceRun balance(flight::ModalBlade& blade, int harmonics, double tolerance = 1e-9) {
+  const flight::ForwardFlightResult& t = soft_trimmed();
+  flight::FlightCondition fc = t.condition;
+  fc.trim = flight::TrimKind::controls;
   fc.given = t.controls;
   fc.shaft_angle = t.controls.shaft_angle;
-  analysis::ForwardFlightOptions o = options(true, harmonics);
+  flight::ForwardFlightOptions o = options(true, harmonics);
   o.continuation = false;
   o.tolerance = tolerance;
   const int nb = soft_case().structure.rotor.blades;
-  const analysis::HarmonicBalance hb(blade.modes(), harmonics, analysis::default_azimuths(harmonics, nb), nb);
+  const flight::HarmonicBalance hb(blade.modes(), harmonics, flight::default_azimuths(harmonics, nb), nb);
   Eigen::VectorXd Y = Eigen::VectorXd::Zero(hb.size());
   BalanceRun r;
   r.controls = t.controls;
-  const analysis::CoupledSolution s = analysis::solve_coupled(blade, fc, hb, Y, r.controls, o);
-  r.hub = rotor::hub_loads(s.last.root, nb, 8);
+  const flight::CoupledSolution s = flight::solve_coupled(blade, fc, hb, Y, r.controls, o);
+  r.hub = flight::hub_loads(s.last.root, nb, 8);
   r.iterations = s.iterations;
   return r;
 }
@@ -198,8 +196,8 @@ double seconds(std::chrono::steady_clock::time_point a) {
 }
 
 void BM_hb_vs_time_marching(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = soft_trimmed();
-  rotor::ModalBlade blade = *t.blade;
+  const flight::ForwardFlightResult& t = soft_trimmed();
+  flight::ModalBlade blade = *t.blade;
   const BalanceRun ref = balance(blade, 12, 1e-11);
   const Eigen::Matrix<double, 12, 1> r4 = four_per_rev(ref.hub);
   double t_hb = 0.0, t_tm = 0.0, e_hb = 0.0, e_tm = 0.0, tol_tm = 0.0;
@@ -216,25 +214,25 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
     // repeats the last to the tolerance; while its 4/rev loads are less accurate than the
     // balance's, the march goes on (from where it stopped) to a tolerance ten times tighter
     t_tm = 0.0, revolutions = 0;
-    rotor::FourierSeries from;
+    flight::FourierSeries from;
     double e_last = INFINITY;
     for (double tol = 1e-3; tol >= 1e-12; tol *= 0.1) {
-      analysis::TimeMarchingOptions to;
+      flight::TimeMarchingOptions to;
       to.harmonics = 12;  // the state handed on to the next, tighter march
-      to.load_samples = analysis::default_azimuths(6, soft_case().structure.rotor.blades);
+      to.load_samples = flight::default_azimuths(6, soft_case().structure.rotor.blades);
       to.tolerance = tol;
       to.max_revolutions = 2000;
-      to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs are coordinates
+      to.scheme = flight::TimeScheme::newmark;  // implicit: the axial dofs are coordinates
       to.steps_per_rev = 252;
-      to.solver = state.range(0) == 1 ? analysis::PeriodicSolver::shooting : analysis::PeriodicSolver::march;
+      to.solver = state.range(0) == 1 ? flight::PeriodicSolver::shooting : flight::PeriodicSolver::march;
       a = std::chrono::steady_clock::now();
-      const analysis::TimeMarchingResult tm =
-          revolutions == 0 ? analysis::march_to_periodic(blade, b.controls, t.condition.advance_ratio,
+      const flight::TimeMarchingResult tm =
+          revolutions == 0 ? flight::march_to_periodic(blade, b.controls, t.condition.advance_ratio,
                                                          Eigen::VectorXd::Zero(blade.modes()), to)
-                           : analysis::march_to_periodic(blade, b.controls, t.condition.advance_ratio, from, to);
+                           : flight::march_to_periodic(blade, b.controls, t.condition.advance_ratio, from, to);
       t_tm += seconds(a);
       from = tm.response;
-      e_tm = relative_error(rotor::hub_loads(tm.root, soft_case().structure.rotor.blades, 8), r4);
+      e_tm = relative_error(flight::hub_loads(tm.root, soft_case().structure.rotor.blades, 8), r4);
       revolutions += tm.revolutions, tol_tm = tol;
       std::printf("  time marching to tolerance %.0e: %d revolutions in all, %.2f s in all, 4/rev error %.2e\n", tol,
                   revolutions, t_tm, e_tm);
@@ -262,39 +260,39 @@ void BM_hb_vs_time_marching(benchmark::State& state) {
 }
 
 // Parameters of the composite case's design, each a family through the structure or the flight.
-analysis::DesignParameter design_parameter(const std::string& name, double value,
-                                           std::function<void(analysis::DesignPoint&, double)> set) {
-  analysis::DesignParameter p;
+flight::DesignParameter design_parameter(const std::string& name, double value,
+                                           std::function<void(flight::DesignPoint&, double)> set) {
+  flight::DesignParameter p;
   p.name = name, p.value = value, p.zero_scale = 10.0;
   p.at = [set](double v) {
-    analysis::DesignPoint d{composite_case(), propulsive()};
+    flight::DesignPoint d{composite_case(), propulsive()};
     set(d, v);
     return d;
   };
   return p;
 }
 
-std::vector<analysis::DesignParameter> composite_parameters(int count) {
-  std::vector<analysis::DesignParameter> all = {
-      design_parameter("blade.tip.sweep_deg", 0.0, [](analysis::DesignPoint& d, double v) { d.structure.blade.tip.sweep_deg = v; }),
+std::vector<flight::DesignParameter> composite_parameters(int count) {
+  std::vector<flight::DesignParameter> all = {
+      design_parameter("blade.tip.sweep_deg", 0.0, [](flight::DesignPoint& d, double v) { d.structure.blade.tip.sweep_deg = v; }),
       design_parameter("blade.tip.anhedral_deg", 0.0,
-                       [](analysis::DesignPoint& d, double v) { d.structure.blade.tip.anhedral_deg = v; }),
+                       [](flight::DesignPoint& d, double v) { d.structure.blade.tip.anhedral_deg = v; }),
       design_parameter("flight.weight_coefficient", 0.005,
-                       [](analysis::DesignPoint& d, double v) { d.flight.helicopter.weight_coefficient = v; }),
+                       [](flight::DesignPoint& d, double v) { d.flight.helicopter.weight_coefficient = v; }),
       design_parameter("flight.flat_plate_area_ratio", 0.01,
-                       [](analysis::DesignPoint& d, double v) { d.flight.helicopter.flat_plate_area_ratio = v; })};
+                       [](flight::DesignPoint& d, double v) { d.flight.helicopter.flat_plate_area_ratio = v; })};
   all.resize(count, all.front());
   return all;
 }
 
 void BM_sensitivity(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed();
-  const std::vector<analysis::DesignParameter> ps = composite_parameters(int(state.range(0)));
-  analysis::SensitivityOptions o;
+  const flight::ForwardFlightResult& t = trimmed();
+  const std::vector<flight::DesignParameter> ps = composite_parameters(int(state.range(0)));
+  flight::SensitivityOptions o;
   o.flight = options(true);
-  analysis::FlightSensitivity s;
+  flight::FlightSensitivity s;
   for (auto _ : state) {
-    s = analysis::flight_sensitivities(t, ps, o);
+    s = flight::flight_sensitivities(t, ps, o);
     benchmark::DoNotOptimize(s.parameters.back().derivative.objective);
   }
   state.counters["setup_s"] = s.setup_seconds;
@@ -303,22 +301,22 @@ void BM_sensitivity(benchmark::State& state) {
 }
 
 void BM_sensitivity_ply(benchmark::State& state) {
-  const analysis::ForwardFlightResult& t = trimmed();
+  const flight::ForwardFlightResult& t = trimmed();
   const std::string file = std::string(ROTA_SOURCE_DIR) + "/examples/composite_blade_two_cell.yaml";
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string path = "sections.spar.walls.top.0.angle";
-  analysis::DesignParameter p;
-  p.name = path, p.value = io::parameter_value(text, file, path), p.zero_scale = 10.0;
+  flight::DesignParameter p;
+  p.name = path, p.value = input::parameter_value(text, file, path), p.zero_scale = 10.0;
   p.at = [&](double v) {
-    return analysis::DesignPoint{benchmark_blade(io::parse_case(io::with_parameter(text, file, path, v), file)),
+    return flight::DesignPoint{benchmark_blade(input::parse_case(input::with_parameter(text, file, path, v), file)),
                                  propulsive()};
   };
-  analysis::SensitivityOptions o;
+  flight::SensitivityOptions o;
   o.flight = options(true);
-  analysis::FlightSensitivity s;
+  flight::FlightSensitivity s;
   for (auto _ : state) {
-    s = analysis::flight_sensitivities(t, {p}, o);
+    s = flight::flight_sensitivities(t, {p}, o);
     benchmark::DoNotOptimize(s.parameters.back().derivative.objective);
   }
   state.counters["per_parameter_s"] = s.parameters.front().seconds;

@@ -15,12 +15,12 @@
 
 #include <cmath>
 
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
-#include "rota/analysis/time_marching.hpp"
-#include "rota/io/aero_case.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/flight/time_marching.hpp"
+#include "rota/input/aero_case.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 #include "../tests/example_blades.hpp"
-#include "rota/io/blade_case.hpp"
+#include "rota/input/blade_case.hpp"
 
 namespace {
 
@@ -34,45 +34,45 @@ const beam::StructuralCase& composite_case() {
   return c;
 }
 
-rotor::ModalBasis basis(bool axial_dofs) {
+flight::ModalBasis basis(bool axial_dofs) {
   beam::StructuralCase vacuum = composite_case();
   vacuum.aero.enabled = false;
   const beam::BladeModel structure(vacuum);
-  rotor::ModalBasisOptions o;
+  flight::ModalBasisOptions o;
   o.modes = kModes;
   o.axial_dofs = axial_dofs;
-  return rotor::build_modal_basis(structure, analysis::solve_static(structure).q, o);
+  return flight::build_modal_basis(structure, structure::solve_static(structure).q, o);
 }
 
 // A fresh modal blade (evaluate() changes its pitch and azimuth: one per benchmark), its basis the
 // 8 modes alone or with the axial dofs as coordinates (ModalBasisOptions::axial_dofs).
-rotor::ModalBlade modal_blade(bool axial_dofs) {
-  static const rotor::ModalBasis bases[2] = {basis(false), basis(true)};
-  return rotor::ModalBlade(beam::BladeModel(composite_case()), bases[axial_dofs ? 1 : 0]);
+flight::ModalBlade modal_blade(bool axial_dofs) {
+  static const flight::ModalBasis bases[2] = {basis(false), basis(true)};
+  return flight::ModalBlade(beam::BladeModel(composite_case()), bases[axial_dofs ? 1 : 0]);
 }
 
-rotor::Controls controls() {
-  rotor::Controls u;
+flight::Controls controls() {
+  flight::Controls u;
   u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
   u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
   return u;
 }
 
 // A small periodic response: a 1/rev on the first two modes (lag and flap of this blade).
-rotor::FourierSeries response(int coordinates) {
-  rotor::FourierSeries y(coordinates, 2);
+flight::FourierSeries response(int coordinates) {
+  flight::FourierSeries y(coordinates, 2);
   y.coefficients(0, 1) = 0.01, y.coefficients(1, 0) = 0.02, y.coefficients(1, 2) = -0.01;
   return y;
 }
 
 void BM_floquet_mu03(benchmark::State& state) {
-  rotor::ModalBlade blade = modal_blade(false);
-  const rotor::FourierSeries y = response(blade.modes());
-  analysis::FloquetOptions o;
+  flight::ModalBlade blade = modal_blade(false);
+  const flight::FourierSeries y = response(blade.modes());
+  flight::FloquetOptions o;
   o.coefficient_samples = int(state.range(0));
-  analysis::FloquetResult r;
+  flight::FloquetResult r;
   for (auto _ : state) {
-    r = analysis::floquet_stability(blade, controls(), 0.3, y, o);
+    r = flight::floquet_stability(blade, controls(), 0.3, y, o);
     benchmark::DoNotOptimize(r.exponents.front().s);
   }
   state.counters["steps"] = r.steps_per_rev;
@@ -81,8 +81,8 @@ void BM_floquet_mu03(benchmark::State& state) {
 }
 
 void BM_evaluate(benchmark::State& state) {
-  rotor::ModalBlade blade = modal_blade(state.range(1) == 1);
-  const rotor::FourierSeries y = response(blade.modes());
+  flight::ModalBlade blade = modal_blade(state.range(1) == 1);
+  const flight::FourierSeries y = response(blade.modes());
   const bool derivatives = state.range(0) == 1;
   double psi = 0.0;
   for (auto _ : state) {
@@ -93,12 +93,12 @@ void BM_evaluate(benchmark::State& state) {
 }
 
 void BM_march_one_revolution(benchmark::State& state) {
-  rotor::ModalBlade blade = modal_blade(state.range(0) == 1);
-  analysis::TimeMarchingOptions o;
+  flight::ModalBlade blade = modal_blade(state.range(0) == 1);
+  flight::TimeMarchingOptions o;
   o.tolerance = INFINITY;  // stop after one revolution
-  analysis::TimeMarchingResult r;
+  flight::TimeMarchingResult r;
   for (auto _ : state) {
-    r = analysis::march_to_periodic(blade, controls(), 0.3, response(blade.modes()), o);
+    r = flight::march_to_periodic(blade, controls(), 0.3, response(blade.modes()), o);
     benchmark::DoNotOptimize(r.response.coefficients(0, 0));
   }
   state.counters["steps"] = r.steps_per_rev;

@@ -11,7 +11,7 @@
 //  - collective_sweep_40/threads/modal, collective_sweep_40_arnoldi/threads: 40 collectives 0 to
 //    12 deg on 1 and 2 threads, each point from the undeformed blade;
 //  - collective_sweep_40_continuation/threads/modal, collective_sweep_40_continuation_arnoldi/
-//    threads: the same sweep by continuation (analysis::hover_continuation: each equilibrium
+//    threads: the same sweep by continuation (hover::hover_continuation: each equilibrium
 //    started from its neighbour's; on 2 threads the sweep is worked from both ends);
 //  - hover_equilibrium / stability/modal: the two steps of a point apart (the stability at the
 //    8 deg equilibrium; modal:3 the full system by Arnoldi);
@@ -22,8 +22,8 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/example_blades.hpp"
-#include "rota/analysis/hover_analysis.hpp"
-#include "rota/analysis/sweep.hpp"
+#include "rota/hover/hover_analysis.hpp"
+#include "rota/study/sweep.hpp"
 
 namespace {
 
@@ -34,8 +34,8 @@ const beam::StructuralCase& composite_case() {
   return c;
 }
 
-analysis::HoverOptions collective(double deg) {
-  analysis::HoverOptions o;
+hover::HoverOptions collective(double deg) {
+  hover::HoverOptions o;
   o.collective_deg = deg;
   return o;
 }
@@ -43,11 +43,11 @@ analysis::HoverOptions collective(double deg) {
 // The stability of a point: full (argument 0), on 6 rotating modes (1, the default modal basis),
 // or on 6 modes + the first axial mode (2, the report's "axial mode used"; finding that mode
 // takes every structural mode, a dense solve: it is the 42nd mode of this blade); 3: full, Arnoldi.
-analysis::StabilityOptions stability(int variant) {
-  analysis::StabilityOptions so;
-  so.solver = variant == 3 ? analysis::EigenSolver::arnoldi : analysis::EigenSolver::dense;
+hover::StabilityOptions stability(int variant) {
+  hover::StabilityOptions so;
+  so.solver = variant == 3 ? hover::EigenSolver::arnoldi : hover::EigenSolver::dense;
   if (variant == 1 || variant == 2) {
-    so.method = analysis::StabilityMethod::modal;
+    so.method = hover::StabilityMethod::modal;
     so.modes = 6;
     so.axial_modes = variant == 2 ? 1 : 0;
   }
@@ -55,9 +55,9 @@ analysis::StabilityOptions stability(int variant) {
 }
 
 void hover_point(benchmark::State& state, int variant) {
-  const analysis::StabilityOptions so = stability(variant);
+  const hover::StabilityOptions so = stability(variant);
   for (auto _ : state) {
-    const analysis::HoverAnalysis h = analysis::hover_analysis(composite_case(), collective(8.0), so);
+    const hover::HoverAnalysis h = hover::hover_analysis(composite_case(), collective(8.0), so);
     benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
     state.counters["basis"] = h.stability.basis;
     state.counters["eigenvalues"] = double(h.stability.eigenvalues.size());
@@ -67,18 +67,18 @@ void BM_hover_point(benchmark::State& state) { hover_point(state, int(state.rang
 void BM_hover_point_arnoldi(benchmark::State& state) { hover_point(state, 3); }
 
 // The sweeps' stability: second argument as stability()'s.
-analysis::StabilityOptions sweep_stability(const benchmark::State& state) { return stability(int(state.range(1))); }
+hover::StabilityOptions sweep_stability(const benchmark::State& state) { return stability(int(state.range(1))); }
 
-void collective_sweep_40(benchmark::State& state, const analysis::StabilityOptions& so) {
+void collective_sweep_40(benchmark::State& state, const hover::StabilityOptions& so) {
   std::vector<double> values;
   for (int i = 0; i < 40; ++i) values.push_back(12.0 * i / 39.0);
   const beam::StructuralCase& c = composite_case();
   for (auto _ : state) {
-    const auto points = analysis::run_sweep(
+    const auto points = study::run_sweep(
         values,
         [&](double deg) {
-          const analysis::HoverAnalysis h = analysis::hover_analysis(c, collective(deg), so);
-          analysis::SweepPoint p;
+          const hover::HoverAnalysis h = hover::hover_analysis(c, collective(deg), so);
+          study::SweepPoint p;
           p.scalars = {{"ct_over_sigma", h.equilibrium.ct_over_sigma}};
           return p;
         },
@@ -89,12 +89,12 @@ void collective_sweep_40(benchmark::State& state, const analysis::StabilityOptio
 void BM_collective_sweep_40(benchmark::State& state) { collective_sweep_40(state, sweep_stability(state)); }
 void BM_collective_sweep_40_arnoldi(benchmark::State& state) { collective_sweep_40(state, stability(3)); }
 
-// The same sweep by continuation (analysis::hover_continuation): each equilibrium from the last.
-void collective_sweep_40_continuation(benchmark::State& state, const analysis::StabilityOptions& so) {
-  std::vector<analysis::HoverOptions> points;
+// The same sweep by continuation (hover::hover_continuation): each equilibrium from the last.
+void collective_sweep_40_continuation(benchmark::State& state, const hover::StabilityOptions& so) {
+  std::vector<hover::HoverOptions> points;
   for (int i = 0; i < 40; ++i) points.push_back(collective(12.0 * i / 39.0));
   for (auto _ : state) {
-    const auto r = analysis::hover_continuation(composite_case(), points, so, int(state.range(0)));
+    const auto r = hover::hover_continuation(composite_case(), points, so, int(state.range(0)));
     benchmark::DoNotOptimize(r.back().analysis.equilibrium.ct_over_sigma);
   }
 }
@@ -111,20 +111,20 @@ struct Equilibrium {
 };
 const Equilibrium& equilibrium() {
   static const Equilibrium e = [] {
-    analysis::HoverResult h = analysis::solve_hover(composite_case(), collective(8.0));
+    hover::HoverResult h = hover::solve_hover(composite_case(), collective(8.0));
     return Equilibrium{std::move(h.model), h.equilibrium.q};
   }();
   return e;
 }
 
 void BM_hover_equilibrium(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::solve_hover(composite_case(), collective(8.0)).inflow);
+  for (auto _ : state) benchmark::DoNotOptimize(hover::solve_hover(composite_case(), collective(8.0)).inflow);
 }
 
 void BM_stability(benchmark::State& state) {
   const Equilibrium& e = equilibrium();
-  const analysis::StabilityOptions so = stability(int(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::aeroelastic_stability(*e.model, e.q, so).basis);
+  const hover::StabilityOptions so = stability(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(hover::aeroelastic_stability(*e.model, e.q, so).basis);
 }
 
 beam::Tangents differences(const beam::BladeModel& m, const Eigen::VectorXd& q) {

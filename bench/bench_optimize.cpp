@@ -15,10 +15,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/design_case.hpp"
-#include "rota/io/optimization_case.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/design_case.hpp"
+#include "rota/input/optimization_case.hpp"
 #include "rota/optimize/design_evaluation.hpp"
 
 namespace {
@@ -31,9 +31,9 @@ std::unique_ptr<optimize::DesignEvaluator> o1_evaluator(int threads) {
   std::ostringstream s;
   s << in.rdbuf();
   const std::string text = s.str();
-  const io::Case c = io::parse_case(text, file);
-  io::OptimizationSpec spec = io::read_optimization(c, text, io::required_blade(c));
-  optimize::DesignBuilder b = io::design_builder(text, file, spec.problem.variables);
+  const input::Case c = input::parse_case(text, file);
+  input::OptimizationSpec spec = input::read_optimization(c, text, input::required_blade(c));
+  optimize::DesignBuilder b = input::design_builder(text, file, spec.problem.variables);
   return std::make_unique<optimize::DesignEvaluator>(std::move(spec.problem), std::move(b), threads);
 }
 

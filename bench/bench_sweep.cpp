@@ -1,7 +1,7 @@
 // Timing of the two sweeps that re-read their case at every point (what `rota sweep` does, so that
 // everything derived from the parameter follows it), with the results that the parameter does not
-// touch found again (cached:1: the section cache, io/section_cache.hpp, and the tuned-blade cache,
-// io/blade_case.hpp) or computed again at every point (cached:0, both caches emptied first):
+// touch found again (cached:1: the section cache, input/section_cache.hpp, and the tuned-blade cache,
+// input/blade_case.hpp) or computed again at every point (cached:0, both caches emptied first):
 //  - two_cell_collective_40: examples/hover/composite_two_cell_hover.yaml (the two-cell graphite/
 //    epoxy spar, its section a 2-D mesh analysed by the section solver), 40 values of C_T/sigma
 //    0.02-0.10, modal stability on 6 modes, each equilibrium from its neighbour's;
@@ -16,11 +16,11 @@
 #include <sstream>
 #include <string>
 
-#include "rota/analysis/hover_analysis.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/section_cache.hpp"
+#include "rota/hover/hover_analysis.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/section_cache.hpp"
 
 namespace {
 
@@ -42,25 +42,25 @@ void sweep(benchmark::State& state, const std::string& name, const std::string& 
   const bool cached = state.range(0) == 1;
   long analyses = 0, tunings = 0;  // in the last sweep
   auto empty_caches = [&] {
-    analyses += io::section_cache_stats().misses, tunings += io::tuned_blade_cache_stats().misses;
-    io::clear_section_cache();
-    io::clear_tuned_blade_cache();
+    analyses += input::section_cache_stats().misses, tunings += input::tuned_blade_cache_stats().misses;
+    input::clear_section_cache();
+    input::clear_tuned_blade_cache();
   };
   for (auto _ : state) {
     empty_caches();
     analyses = tunings = 0;
-    analysis::HoverStart start;
+    hover::HoverStart start;
     bool have_start = false;
     for (int i = 0; i < 40; ++i) {
       if (!cached) empty_caches();
-      const io::Case c = io::parse_case(io::with_parameter(text, name, param, lo + (hi - lo) * i / 39.0), name);
-      const io::BladeSpec spec = io::required_blade(c);
-      analysis::HoverOptions o = spec.aero.hover;
+      const input::Case c = input::parse_case(input::with_parameter(text, name, param, lo + (hi - lo) * i / 39.0), name);
+      const input::BladeSpec spec = input::required_blade(c);
+      hover::HoverOptions o = spec.aero.hover;
       if (have_start) o.start = start;
-      analysis::StabilityOptions so = spec.aero.stability;
-      if (modal) so.method = analysis::StabilityMethod::modal, so.modes = 6;
-      const analysis::HoverAnalysis h = analysis::hover_analysis(io::aeroelastic_case(c, spec), o, so);
-      start = analysis::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
+      hover::StabilityOptions so = spec.aero.stability;
+      if (modal) so.method = hover::StabilityMethod::modal, so.modes = 6;
+      const hover::HoverAnalysis h = hover::hover_analysis(input::aeroelastic_case(c, spec), o, so);
+      start = hover::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
       have_start = true;
       benchmark::DoNotOptimize(h.stability.eigenvalues.front().s);
     }

@@ -4,7 +4,7 @@
 # soft-in-plane four-bladed hingeless rotor, R = 4.91 m, 425 rpm (BO-105: R = 4.91 m, c = 0.27 m,
 # NACA 23012, 424-425 rpm), with a graphite/epoxy box spar and a uniform blade. Units SI.
 #
-# Layup convention of the study (apps/rota_study, analysis::with_wall_angles): every ply of a wall
+# Layup convention of the study (apps/rota_study, study::with_wall_angles): every ply of a wall
 # family has the same angle, the fibres of opposite walls parallel in space (CAS pairs):
 #   horizontal walls, Lambda_h: top +Lambda_h, bottom -Lambda_h (ROTA angles, docs/conventions.md 4)
 #     -> flap bending-torsion coupling;

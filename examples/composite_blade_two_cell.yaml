@@ -4,7 +4,7 @@
 # BO-105-like soft-in-plane hingeless rotor of composite_blade_single_cell.yaml, with a wider
 # graphite/epoxy box spar split into a front and a rear cell by a vertical web. Units SI.
 #
-# Layup convention of the study (apps/rota_study, analysis::with_wall_angles): every ply of a wall
+# Layup convention of the study (apps/rota_study, study::with_wall_angles): every ply of a wall
 # family has the same angle, the fibres of opposite walls parallel in space (CAS pairs):
 #   horizontal walls, Lambda_h: top +Lambda_h, bottom -Lambda_h (ROTA angles, docs/conventions.md 4)
 #     -> flap bending-torsion coupling;

@@ -6,7 +6,7 @@ PKGS=(
   build-essential cmake g++ make pkg-config git
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev libsuitesparse-dev libspectra-dev libnlopt-cxx-dev liblapack-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib python3-yaml
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -7,7 +7,7 @@
 # then a quick structural optimization of a swept tip's sweep and anhedral (out/optimization).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+bash scripts/build.sh rota
 ./build/rota floquet examples/forward_flight/soft_inplane_baseline.yaml -o out/forward_flight
 ./build/rota section examples/chandra_cus15.yaml -o out/chandra_cus15
 ./build/rota modes examples/composite_blade_single_cell.yaml -o out/composite_blade_single_cell

@@ -5,21 +5,21 @@
 // GoogleTest, so that bench/*.cpp include it too.
 #include <string>
 
-#include "rota/io/blade_case.hpp"
+#include "rota/input/blade_case.hpp"
 
 namespace rota::test {
 
 inline beam::StructuralCase example_composite_blade(const std::string& file, int elements, double tip_sweep_deg = 0.0) {
-  const io::Case c = io::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/" + file);
-  io::BladeSpec spec = io::required_blade(c);
+  const input::Case c = input::load_case(std::string(ROTA_SOURCE_DIR) + "/examples/" + file);
+  input::BladeSpec spec = input::required_blade(c);
   spec.blade.elements = elements;
   if (tip_sweep_deg != 0.0) spec.blade.tip.sweep_deg = tip_sweep_deg;
-  beam::StructuralCase s = io::structural_case(c, spec);
-  io::AeroSpec a;
+  beam::StructuralCase s = input::structural_case(c, spec);
+  input::AeroSpec a;
   a.aero.enabled = true;
   a.aero.airfoil.semichord = 0.135;
   a.lock_number = 5.5;
-  io::enable_aero(s, a);
+  input::enable_aero(s, a);
   return s;
 }
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "beam_support.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
-#include "rota/rotor/modal_blade.hpp"
+#include "rota/flight/modal_blade.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 namespace rota::test {
 
@@ -50,16 +50,16 @@ inline beam::StructuralCase elastic_blade() {
 // modes alone: the axial dofs as coordinates (the default of forward flight) are stiff, 100s per
 // rev (their frequencies would set the explicit RK4 step), and linearization about small
 // responses does not need them.
-inline rotor::ModalBlade modes_only_blade(const beam::StructuralCase& c, int modes, double damping = 0.0) {
+inline flight::ModalBlade modes_only_blade(const beam::StructuralCase& c, int modes, double damping = 0.0) {
   beam::StructuralCase vacuum = c;
   vacuum.aero.enabled = false;
-  const Eigen::VectorXd q_ref = analysis::solve_static(beam::BladeModel(vacuum)).q;
+  const Eigen::VectorXd q_ref = structure::solve_static(beam::BladeModel(vacuum)).q;
   beam::BladeModel model(c);
-  rotor::ModalBasisOptions o;
+  flight::ModalBasisOptions o;
   o.modes = modes;
   o.structural_damping = damping;
   o.axial_dofs = false;
-  return rotor::ModalBlade(model, rotor::build_modal_basis(model, q_ref, o));
+  return flight::ModalBlade(model, flight::build_modal_basis(model, q_ref, o));
 }
 
 }  // namespace rota::test

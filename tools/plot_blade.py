@@ -3,7 +3,7 @@
 
 Usage: /usr/bin/python3 tools/plot_blade.py KIND DIR
 
-Reads the CSV tables written by `rota static|modes|fan -o DIR` (src/rota/io/blade_output.cpp) and
+Reads the CSV tables written by `rota static|modes|fan -o DIR` (src/rota/output/blade_output.cpp) and
 writes, for KIND
   static  DIR/deflection.png   lag u2, flap u3 and elastic twist against r (from deflections.csv);
   modes   DIR/mode_shapes.png  flap, lag and torsion shapes of the first modes against r, one

@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 tools/plot_section.py DIR NAME
 
 Reads DIR/NAME_nodes.csv and DIR/NAME_elements.csv, as written by `rota section -o DIR`
-(src/rota/io/section_output.cpp), and writes
+(src/rota/output/section_output.cpp), and writes
   DIR/NAME_mesh.png     the mesh coloured by material and by ply angle;
   DIR/NAME_warping.png  the warping of the six unit stress-resultant cases, when the nodes file
                         carries the u1_/u2_/u3_ columns.

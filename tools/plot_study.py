@@ -3,7 +3,7 @@
 
 Usage: /usr/bin/python3 tools/plot_study.py CSV [CSV ...]
 
-Each CSV is a table written by `rota_study` (analysis::write_study_csv): the first column is the
+Each CSV is a table written by `rota_study` (study::write_study_csv): the first column is the
 parameter (lambda_h_deg, lambda_v_deg, sweep_deg or anhedral_deg), then one column per mode
 followed across the parameter, named by its label at the baseline ("1L", "1F", ...; frequency per
 rev), then the columns "<label>_mode": the label of the followed mode at that value. For every

@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 tools/plot_sweep.py DIR
 
 Reads DIR/sweep.csv and DIR/result.json written by `rota sweep -o DIR`
-(src/rota/io/sweep_output.cpp) and writes, when the analysis has eigenvalues,
+(src/rota/output/sweep_output.cpp) and writes, when the analysis has eigenvalues,
   DIR/sweep_real.png   real part of each branch's eigenvalue (per rev) against the parameter;
   DIR/sweep_imag.png   imaginary part (frequency per rev) against the parameter;
   DIR/root_locus.png   imaginary against real part, a few points labelled with the parameter;

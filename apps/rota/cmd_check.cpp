@@ -5,29 +5,29 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/optimization_case.hpp"
-#include "rota/io/resolved_case.hpp"
-#include "rota/io/schema.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/input/optimization_case.hpp"
+#include "rota/input/resolved_case.hpp"
+#include "rota/input/schema.hpp"
 
 namespace rota::app {
 
 int run_schema() {
-  std::cout << io::schema_markdown();
+  std::cout << input::schema_markdown();
   return 0;
 }
 
 int run_check(const std::string& case_file) {
-  const io::Case c = io::load_case(case_file);
-  std::cout << io::json_text(io::resolved_case_json(c)) << "\n";
+  const input::Case c = input::load_case(case_file);
+  std::cout << input::json_text(input::resolved_case_json(c)) << "\n";
   std::string blade;
   if (c.has_blade()) {
-    const io::BladeSpec b = io::required_blade(c);
+    const input::BladeSpec b = input::required_blade(c);
     blade = b.uniform ? ", a uniform blade" : fmt::format(", a blade of {} station{}", b.stations.size(), b.stations.size() == 1 ? "" : "s");
     if (c.root["optimization"].IsDefined()) {
-      const io::OptimizationSpec o = io::read_optimization(c, read_file(case_file), b);
+      const input::OptimizationSpec o = input::read_optimization(c, read_file(case_file), b);
       blade += fmt::format(", an optimization of {} variables and {} constraints", o.problem.variables.size(),
                            o.problem.constraints.frequencies.size() + (o.problem.constraints.floquet ? 1 : 0) +
                                (o.problem.constraints.hover ? 1 : 0));

@@ -14,8 +14,8 @@
 
 #include "rota/core/error.hpp"
 #include "rota/core/version.hpp"
-#include "rota/io/blade_output.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/output/blade_output.hpp"
+#include "rota/output/section_output.hpp"
 
 namespace rota::app {
 
@@ -30,12 +30,12 @@ std::string read_file(const std::string& path) {
 BladeRun read_blade_run(const std::string& case_file) {
   BladeRun run;
   run.text = read_file(case_file);
-  run.c = io::load_case(case_file);
-  run.spec = io::required_blade(run.c);
+  run.c = input::load_case(case_file);
+  run.spec = input::required_blade(run.c);
   return run;
 }
 
-void resolve(BladeRun& run) { run.structure = io::structural_case(run.c, run.spec); }
+void resolve(BladeRun& run) { run.structure = input::structural_case(run.c, run.spec); }
 
 BladeRun load_blade_run(const std::string& case_file) {
   BladeRun run = read_blade_run(case_file);
@@ -46,19 +46,19 @@ BladeRun load_blade_run(const std::string& case_file) {
 BladeRun parse_blade_run(const std::string& text, const std::string& file) {
   BladeRun run;
   run.text = text;
-  run.c = io::parse_case(text, file);
-  run.spec = io::required_blade(run.c);
+  run.c = input::parse_case(text, file);
+  run.spec = input::required_blade(run.c);
   return run;
 }
 
-io::Json result_document(const std::string& command, const BladeRun& run, double wall_time_s,
-                         const io::Json& body) {
+input::Json result_document(const std::string& command, const BladeRun& run, double wall_time_s,
+                         const input::Json& body) {
   const beam::RotorInput& r = run.structure.rotor;
-  io::Json doc = {{"rota_version", kVersion},
+  input::Json doc = {{"rota_version", kVersion},
                   {"command", command},
                   {"case", run.c.file},
                   {"input_sha256", sha256_hex(run.text)},
-                  {"units", io::blade_units_json(run.c.units)},
+                  {"units", output::blade_units_json(run.c.units)},
                   {"wall_time_s", wall_time_s},
                   {"rotor", {{"rpm", r.rpm}, {"omega_rad_s", r.omega()}, {"radius", r.radius},
                              {"root_offset", r.root_offset}}}};
@@ -68,7 +68,7 @@ io::Json result_document(const std::string& command, const BladeRun& run, double
 
 void print_blade_header(const std::string& title, const BladeRun& run) {
   const beam::StructuralCase& s = run.structure;
-  const io::UnitLabels u = io::unit_labels(run.c.units);
+  const output::UnitLabels u = output::unit_labels(run.c.units);
   std::string tip;
   if (s.blade.tip.length > 0) {
     tip = fmt::format(" + swept tip {:g} {} ({} elements, sweep {:g} deg, anhedral {:g} deg)", s.blade.tip.length,

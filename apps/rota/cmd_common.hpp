@@ -7,9 +7,9 @@
 
 #include "rota/beam/blade_input.hpp"
 #include "rota/core/sha256.hpp"  // sha256_hex for the result headers
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/schema.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/schema.hpp"
 
 namespace rota::app {
 
@@ -20,8 +20,8 @@ struct SectionOptions {
   std::string out_dir;    // empty: write no files
   bool plots = true;
   std::optional<int> order;  // overrides every generated section's mesh order
-  std::string about;  // overrides every section's reference point (io::set_point form); empty: keep
-  std::string axes;   // overrides every section's reference axes (io::set_axes form); empty: keep
+  std::string about;  // overrides every section's reference point (input::set_point form); empty: keep
+  std::string axes;   // overrides every section's reference axes (input::set_axes form); empty: keep
 };
 
 // Options of the blade analyses: `rota static`, `rota modes`, `rota fan`.
@@ -37,7 +37,7 @@ struct BladeOptions {
 // Options of `rota sweep`.
 struct SweepOptions {
   std::string case_file;
-  std::string param;     // the number to vary: a path in the case file (io/case_edit.hpp)
+  std::string param;     // the number to vary: a path in the case file (input/case_edit.hpp)
   std::string values;    // A:B:N (parse_sweep_values)
   std::string analysis;  // a name of sweep_analyses(); empty: default_sweep_analysis()
   bool json = false;     // one JSON document on stdout
@@ -54,9 +54,9 @@ struct FlightOptions {
   bool plots = true;
   std::string method = "harmonic-balance";  // or "time-marching" (the response at the trimmed controls)
   std::string periodic_solver = "shooting";  // time-marching: or "march"
-  std::vector<std::string> sensitivities;   // trim: case paths (io/case_edit.hpp) to differentiate by
-  std::string sensitivity_method = "direct";  // analysis::sensitivity_method
-  int threads = 1;                          // analysis::set_flight_threads
+  std::vector<std::string> sensitivities;   // trim: case paths (input/case_edit.hpp) to differentiate by
+  std::string sensitivity_method = "direct";  // flight::sensitivity_method
+  int threads = 1;                          // ForwardFlightOptions::threads, FloquetOptions::threads
 };
 
 // Options of `rota optimize`.
@@ -85,8 +85,8 @@ int run_optimize(const OptimizeOptions& options);  // 130 when interrupted (its 
 // A case file with its blade read and resolved into the structural model's input.
 struct BladeRun {
   std::string text;  // the file, for its hash
-  io::Case c;
-  io::BladeSpec spec;
+  input::Case c;
+  input::BladeSpec spec;
   beam::StructuralCase structure;
 };
 // Reads the case and checks it has a blade (InputError otherwise); `structure` is left empty.
@@ -99,10 +99,10 @@ BladeRun load_blade_run(const std::string& case_file);
 BladeRun parse_blade_run(const std::string& text, const std::string& file);
 
 // The first keys of a blade result document: rota_version, command, case, input_sha256, units
-// (io::blade_units_json), wall_time_s, rotor {rpm, omega_rad_s, radius, root_offset}; then the
+// (output::blade_units_json), wall_time_s, rotor {rpm, omega_rad_s, radius, root_offset}; then the
 // keys of `body`.
-io::Json result_document(const std::string& command, const BladeRun& run, double wall_time_s,
-                         const io::Json& body);
+input::Json result_document(const std::string& command, const BladeRun& run, double wall_time_s,
+                         const input::Json& body);
 // "Rotor: R = 4.91 m, root offset 0.25 m, 425 rpm (44.51 rad/s); 10 elements + tip 2" and the units.
 void print_blade_header(const std::string& title, const BladeRun& run);
 // Seconds since `t0`.

@@ -8,11 +8,11 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/analysis/fan_diagram.hpp"
-#include "rota/io/blade_output.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/output/blade_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
+#include "rota/structure/fan_diagram.hpp"
 
 namespace rota::app {
 namespace {
@@ -26,7 +26,7 @@ std::vector<double> speeds(const BladeOptions& o, const BladeRun& run) {
   const double rpm = run.spec.rotor.rpm;
   if (!(rpm > 0)) {
     const YAML::Node& root = run.c.root;  // const: reading never inserts keys
-    throw InputError(io::location(root["rotor"]["rpm"], run.c.file),
+    throw InputError(input::location(root["rotor"]["rpm"], run.c.file),
                      "rotor.rpm: is 0, so there is no default range of speeds; give them with "
                      "`rota fan --rpm START:STOP:STEP`");
   }
@@ -53,7 +53,7 @@ std::function<void(int, int)> progress_reporter(const std::vector<double>& rpm) 
   };
 }
 
-void print_fan(const BladeRun& run, const analysis::FanResult& r) {
+void print_fan(const BladeRun& run, const structure::FanResult& r) {
   print_blade_header("Fan diagram", run);
   std::cout << fmt::format("{} speeds from {:g} to {:g} rpm, {} branches followed by mode shape "
                            "correlation (MAC); frequencies in Hz.\n\n",
@@ -95,17 +95,17 @@ int run_fan(const BladeOptions& o) {
 
   const int count = o.count ? *o.count : run.spec.modes.count;
   spdlog::info("fan diagram: {} modes at {} speeds", count, rpm.size());
-  const analysis::FanResult r = analysis::fan_diagram(run.structure, rpm, count, progress_reporter(rpm));
+  const structure::FanResult r = structure::fan_diagram(run.structure, rpm, count, progress_reporter(rpm));
 
-  const io::Json doc = result_document("fan", run, seconds_since(t0), io::fan_result_json(r));
+  const input::Json doc = result_document("fan", run, seconds_since(t0), output::fan_result_json(r));
   if (!o.json) print_fan(run, r);
   if (!o.out_dir.empty()) {
-    io::write_fan_csv(dir, r);
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-    if (o.plots) io::draw_blade_plots(dir, "fan");
+    output::write_fan_csv(dir, r);
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(dir, "fan");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return 0;
 }
 

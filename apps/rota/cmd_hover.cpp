@@ -7,13 +7,13 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/analysis/hover_analysis.hpp"
-#include "rota/io/hover_output.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/schema.hpp"
-#include "rota/io/section_output.hpp"
 #include "sweep_analyses.hpp"
+#include "rota/hover/hover_analysis.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/input/schema.hpp"
+#include "rota/output/hover_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
 
 namespace rota::app {
 namespace {
@@ -22,10 +22,10 @@ constexpr std::size_t kPrintedEigenvalues = 12;
 constexpr std::size_t kSweptEigenvalues = 12;  // the lowest, followed across a sweep
 constexpr double kStallWarningDeg = 12.0;  // a typical rotor airfoil's stall onset at low Mach
 
-void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
+void print_hover(const BladeRun& run, const hover::HoverAnalysis& h) {
   print_blade_header("Hover", run);
-  const analysis::HoverResult& e = h.equilibrium;
-  const io::UnitLabels u = io::unit_labels(run.c.units);
+  const hover::HoverResult& e = h.equilibrium;
+  const output::UnitLabels u = output::unit_labels(run.c.units);
   std::cout << fmt::format("Rotor: solidity {:.4f}, Lock number {:.3f}, c/R {:.4f}\n", e.rotor.solidity,
                            e.rotor.lock_number, e.rotor.chord_over_radius);
   std::cout << fmt::format("Trim: collective {:.4f} deg, C_T {:.5e}, C_T/sigma {:.5f}, C_Q {:.5e}, inflow {:.5f}\n",
@@ -46,7 +46,7 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
   std::cout << fmt::format("{:>5} {:>6} {:>12} {:>12} {:>10} {:>8} {:>8} {:>8} {:>8}\n", "index", "label", "real",
                            "imag", "zeta", "flap", "lag", "torsion", "axial");
   for (std::size_t i = 0; i < ev.size() && i < kPrintedEigenvalues; ++i) {
-    const analysis::Participation& p = ev[i].participation;
+    const structure::Participation& p = ev[i].participation;
     std::cout << fmt::format("{:>5} {:>6} {:>12.5f} {:>12.5f} {:>10.5f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}{}\n", i + 1,
                              ev[i].label, ev[i].s.real(), ev[i].s.imag(), ev[i].damping_ratio, p.flap, p.lag,
                              p.torsion, p.axial,
@@ -60,37 +60,37 @@ void print_hover(const BladeRun& run, const analysis::HoverAnalysis& h) {
 // One hover analysis of the run. An input error that shows only once the blade is built (more
 // axial modes asked for the modal basis than the blade has) comes without a place: it is put at
 // the case's `stability` key that asked for them.
-analysis::HoverAnalysis located_hover_analysis(const BladeRun& run, const analysis::HoverOptions& o,
-                                               const analysis::StabilityOptions& so) {
+hover::HoverAnalysis located_hover_analysis(const BladeRun& run, const hover::HoverOptions& o,
+                                               const hover::StabilityOptions& so) {
   try {
-    return analysis::hover_analysis(run.structure, o, so);
+    return hover::hover_analysis(run.structure, o, so);
   } catch (const InputError& e) {
     if (!e.where().file.empty()) throw;
     const YAML::Node stability = run.c.root["stability"];
     const YAML::Node key = stability.IsMap() ? stability["axial_modes"] : YAML::Node();
-    throw InputError(key.IsDefined() ? io::location(key, run.c.file) : SourceLocation{run.c.file}, e.message());
+    throw InputError(key.IsDefined() ? input::location(key, run.c.file) : SourceLocation{run.c.file}, e.message());
   }
 }
 
 }  // namespace
 
-analysis::SweepPoint hover_sweep_point(const BladeRun& run) {
-  analysis::SweepState none;
+study::SweepPoint hover_sweep_point(const BladeRun& run) {
+  study::SweepState none;
   return hover_sweep_point_continued(run, none);
 }
 
 // By continuation: the equilibrium started from the previous point's (HoverStart in `state`).
-analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::SweepState& state) {
-  analysis::HoverOptions o = run.spec.aero.hover;
-  if (const auto* start = std::any_cast<analysis::HoverStart>(&state)) o.start = *start;
+study::SweepPoint hover_sweep_point_continued(const BladeRun& run, study::SweepState& state) {
+  hover::HoverOptions o = run.spec.aero.hover;
+  if (const auto* start = std::any_cast<hover::HoverStart>(&state)) o.start = *start;
   // the lowest kSweptEigenvalues followed across the sweep: an Arnoldi solve returns at least them
-  analysis::StabilityOptions so = run.spec.aero.stability;
+  hover::StabilityOptions so = run.spec.aero.stability;
   so.eigenvalues = std::max(so.eigenvalues, int(kSweptEigenvalues));
-  const analysis::HoverAnalysis h = located_hover_analysis(run, o, so);
-  state = analysis::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
-  const analysis::HoverResult& e = h.equilibrium;
+  const hover::HoverAnalysis h = located_hover_analysis(run, o, so);
+  state = hover::HoverStart{h.equilibrium.equilibrium.q, h.equilibrium.inflow, h.equilibrium.collective_deg};
+  const hover::HoverResult& e = h.equilibrium;
   const beam::NodeDeflection& t = e.equilibrium.tip;
-  analysis::SweepPoint p;
+  study::SweepPoint p;
   p.scalars = {{"collective_deg", e.collective_deg}, {"ct_over_sigma", e.ct_over_sigma}, {"inflow", e.inflow},
                {"tip_u1", t.u1},  {"tip_u2", t.u2}, {"tip_u3", t.u3}, {"tip_twist", t.twist},
                {"stable", h.stability.stable() ? 1.0 : 0.0}};
@@ -103,26 +103,26 @@ analysis::SweepPoint hover_sweep_point_continued(const BladeRun& run, analysis::
 int run_hover(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   BladeRun run = read_blade_run(o.case_file);
-  run.structure = io::aeroelastic_case(run.c, run.spec);
+  run.structure = input::aeroelastic_case(run.c, run.spec);
   const std::filesystem::path dir = o.out_dir;
   if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
   spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
-                                                                        analysis::StabilityMethod::full ? "full" : "modal");
-  const analysis::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover, run.spec.aero.stability);
+                                                                        hover::StabilityMethod::full ? "full" : "modal");
+  const hover::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover, run.spec.aero.stability);
 
   if (h.equilibrium.max_angle_of_attack_deg > kStallWarningDeg)
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "
                  "lift and damping there are overestimated", h.equilibrium.max_angle_of_attack_deg);
-  const io::Json doc = result_document("hover", run, seconds_since(t0), io::hover_result_json(h));
+  const input::Json doc = result_document("hover", run, seconds_since(t0), output::hover_result_json(h));
   if (!o.json) print_hover(run, h);
   if (!o.out_dir.empty()) {
-    io::write_hover_csvs(dir, h);
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-    if (o.plots) io::draw_blade_plots(dir, "hover");
+    output::write_hover_csvs(dir, h);
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(dir, "hover");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return 0;
 }
 

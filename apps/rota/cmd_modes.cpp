@@ -6,19 +6,19 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/analysis/free_vibration.hpp"
 #include "rota/beam/blade_model.hpp"
-#include "rota/io/blade_output.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/output/blade_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 namespace rota::app {
 namespace {
 
-void print_modes(const BladeRun& run, const analysis::ModesResult& r) {
+void print_modes(const BladeRun& run, const structure::ModesResult& r) {
   print_blade_header("Free vibration", run);
-  const io::UnitLabels u = io::unit_labels(run.c.units);
+  const output::UnitLabels u = output::unit_labels(run.c.units);
   const beam::NodeDeflection& t = r.equilibrium.tip;
   std::cout << fmt::format("About the static equilibrium: tip u1 = {:.4g} {}, u2 = {:.4g} {}, u3 = {:.4g} {}, "
                            "twist = {:.4g} rad ({} Newton iterations)\n\n",
@@ -26,8 +26,8 @@ void print_modes(const BladeRun& run, const analysis::ModesResult& r) {
   std::cout << fmt::format("{:>5} {:>6} {:>14} {:>10} {:>8} {:>8} {:>8} {:>8}\n", "mode", "label",
                            "frequency_hz", "per_rev", "flap", "lag", "torsion", "axial");
   for (std::size_t i = 0; i < r.modes.size(); ++i) {
-    const analysis::Mode& m = r.modes[i];
-    const analysis::Participation& p = m.participation;
+    const structure::Mode& m = r.modes[i];
+    const structure::Participation& p = m.participation;
     std::cout << fmt::format("{:>5} {:>6} {:>14.6g} {:>10.4f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}\n", i + 1,
                              m.label, m.frequency_hz, m.frequency_per_rev, p.flap, p.lag, p.torsion, p.axial);
   }
@@ -42,21 +42,21 @@ int run_modes(const BladeOptions& o) {
   const std::filesystem::path dir = o.out_dir;
   if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
-  analysis::ModesOptions options = run.spec.modes;
+  structure::ModesOptions options = run.spec.modes;
   if (o.count) options.count = *o.count;
   const beam::BladeModel model(run.structure);
   spdlog::info("free vibration: {} modes of {} degrees of freedom", options.count, model.dofs());
-  const analysis::ModesResult r = analysis::solve_modes(model, options);
+  const structure::ModesResult r = structure::solve_modes(model, options);
 
-  const io::Json doc = result_document("modes", run, seconds_since(t0), io::modes_result_json(r));
+  const input::Json doc = result_document("modes", run, seconds_since(t0), output::modes_result_json(r));
   if (!o.json) print_modes(run, r);
   if (!o.out_dir.empty()) {
-    io::write_modes_csvs(dir, r);
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-    if (o.plots) io::draw_blade_plots(dir, "modes");
+    output::write_modes_csvs(dir, r);
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(dir, "modes");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return 0;
 }
 

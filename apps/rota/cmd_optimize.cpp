@@ -16,14 +16,14 @@
 #include "cmd_common.hpp"
 #include "progress.hpp"
 #include "rota/core/version.hpp"
-#include "rota/io/design_case.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/io/optimization_case.hpp"
-#include "rota/io/optimization_output.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/input/design_case.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/input/optimization_case.hpp"
 #include "rota/optimize/evaluation_log.hpp"
 #include "rota/optimize/optimizer.hpp"
+#include "rota/output/optimization_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
 
 namespace rota::app {
 namespace {
@@ -58,7 +58,7 @@ void print_report(const std::string& title, const optimize::DesignReport& r,
   std::cout << fmt::format("  objective J = {:.5f}; {}\n", r.objective, r.feasible() ? "feasible" : "INFEASIBLE");
   const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   for (std::size_t c = 0; c < r.conditions.size(); ++c) {
-    const rotor::Load6 a = r.conditions[c].amplitude();
+    const flight::Load6 a = r.conditions[c].amplitude();
     std::cout << fmt::format("  mu {:.3f}: hub loads (nondimensional)", r.conditions[c].advance_ratio);
     for (int k = 0; k < 6; ++k) std::cout << fmt::format(" {} {:.4e}", names[k], a(k));
     std::cout << "\n";
@@ -73,7 +73,7 @@ void print_report(const std::string& title, const optimize::DesignReport& r,
 int run_optimize(const OptimizeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   BladeRun run = read_blade_run(o.case_file);
-  io::OptimizationSpec spec = io::read_optimization(run.c, run.text, run.spec);
+  input::OptimizationSpec spec = input::read_optimization(run.c, run.text, run.spec);
   const std::vector<optimize::DesignVariable> vars = spec.problem.variables;
   const std::string out_dir = !o.out_dir.empty() ? o.out_dir : o.resume_dir;
   const std::filesystem::path dir = out_dir;
@@ -106,7 +106,7 @@ int run_optimize(const OptimizeOptions& o) {
     QuietLogs quiet;  // the section analyses of every design would bury the progress
     try {
       evaluator = std::make_unique<optimize::DesignEvaluator>(
-          spec.problem, io::design_builder(run.text, run.c.file, vars), o.threads);
+          spec.problem, input::design_builder(run.text, run.c.file, vars), o.threads);
     } catch (const optimize::UnknownModeError& e) {
       throw InputError(spec.frequency_modes.at(std::size_t(e.constraint)), e.what());
     } catch (const std::invalid_argument& e) {
@@ -149,7 +149,7 @@ int run_optimize(const OptimizeOptions& o) {
     if (out_dir.empty()) return;
     nlohmann::json j = {{"rota_version", kVersion}, {"case", run.c.file}, {"input_sha256", sha},
                         {"log", optimize::evaluation_log_to_json(log.entries())}};
-    io::write_file_atomic(dir / kCheckpoint, j.dump() + "\n");
+    output::write_file_atomic(dir / kCheckpoint, j.dump() + "\n");
   };
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -178,20 +178,20 @@ int run_optimize(const OptimizeOptions& o) {
     best = evaluator->evaluate(res.x, false);
   }
 
-  io::Json body = {{"algorithm", oo.algorithm},
-                   {"variables", io::Json::array()},
-                   {"baseline", io::design_report_json(base, vars)},
-                   {"optimum", io::design_report_json(best, vars)},
+  input::Json body = {{"algorithm", oo.algorithm},
+                   {"variables", input::Json::array()},
+                   {"baseline", output::design_report_json(base, vars)},
+                   {"optimum", output::design_report_json(best, vars)},
                    {"converged", res.converged},
                    {"reason", res.reason},
                    {"iterations", res.iterations},
                    {"evaluations", res.evaluations},
                    {"evaluations_replayed", log.replayed()},
-                   {"history", io::history_json(res.history, vars)}};
+                   {"history", output::history_json(res.history, vars)}};
   for (const optimize::DesignVariable& v : vars)
     body["variables"].push_back({{"name", v.name}, {"path", v.path}, {"lower", v.lower}, {"upper", v.upper},
                                  {"initial", v.initial}, {"scale", v.scale}});
-  const io::Json doc = result_document("optimize", run, seconds_since(t0), body);
+  const input::Json doc = result_document("optimize", run, seconds_since(t0), body);
   if (!o.json) {
     std::cout << "\n";
     print_report("Optimum", best, vars);
@@ -199,12 +199,12 @@ int run_optimize(const OptimizeOptions& o) {
                              res.iterations, res.evaluations, res.reason);
   }
   if (!out_dir.empty()) {
-    io::write_history_csv(dir / "history.csv", res.history, vars);
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-    if (o.plots) io::draw_optimization_plots(dir);
+    output::write_history_csv(dir / "history.csv", res.history, vars);
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_optimization_plots(dir);
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   if (g_signal != 0) {
     spdlog::warn("interrupted: the checkpoint is in {}; continue with --resume {}", out_dir.empty() ? "(no -o)" : out_dir,
                  out_dir.empty() ? "DIR" : out_dir);

@@ -7,12 +7,12 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
 #include "rota/core/version.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/reference.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/input/reference.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
 
@@ -39,7 +39,7 @@ void print_matrix(const M& m, const std::vector<std::string>& labels) {
 }
 
 // E.g. "shear_center [0.012, -0.003] m; principal axes at 12.5 deg from x2 toward x3".
-std::string reference_text(const io::Reference& requested, const io::ResolvedReference& ref,
+std::string reference_text(const input::Reference& requested, const input::ResolvedReference& ref,
                            const std::string& length) {
   const std::string axes = requested.axes == "section"     ? "section axes"
                            : requested.axes == "principal" ? "principal axes"
@@ -49,9 +49,9 @@ std::string reference_text(const io::Reference& requested, const io::ResolvedRef
 }
 
 void print_section(const section::SectionSpec& spec, const section::SectionMesh& mesh,
-                   const section::SectionResult& r, const io::Reference& requested,
-                   const io::MatricesAbout& about, const std::string& units) {
-  const io::UnitLabels u = io::unit_labels(units);
+                   const section::SectionResult& r, const input::Reference& requested,
+                   const input::MatricesAbout& about, const std::string& units) {
+  const output::UnitLabels u = output::unit_labels(units);
   std::cout << fmt::format("Section {} ({}: {} nodes, {} elements of order {})\n", spec.name,
                            type_name(spec), mesh.nodes.size(), mesh.elements.size(),
                            mesh.nodes_per_element() == 8 ? 2 : 1);
@@ -76,7 +76,7 @@ void print_section(const section::SectionSpec& spec, const section::SectionMesh&
 int run_section(const SectionOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string text = read_file(o.case_file);
-  const io::Case c = io::load_case(o.case_file);
+  const input::Case c = input::load_case(o.case_file);
 
   std::vector<section::SectionSpec> selected;
   if (!o.section.empty()) {
@@ -103,25 +103,25 @@ int run_section(const SectionOptions& o) {
   const std::filesystem::path dir = o.out_dir;
   if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
-  io::Json sections = io::Json::object();
+  input::Json sections = input::Json::object();
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const section::SectionSpec& spec = selected[i];
     if (selected.size() > 1) spdlog::info("section {}/{}: {}", i + 1, selected.size(), spec.name);
     const section::SectionMesh mesh = section::build_section_mesh(spec, c.materials);
     const section::SectionResult r = section::analyze_section(mesh);
-    io::Reference requested = c.reference(spec.name);
-    if (!o.about.empty()) io::set_point(requested, o.about);  // checked by the command line
-    if (!o.axes.empty()) io::set_axes(requested, o.axes);
-    const io::MatricesAbout about = io::matrices_about(r, io::resolve(requested, r));
-    sections[spec.name] = io::section_result_json(mesh, r, about, c.units);
+    input::Reference requested = c.reference(spec.name);
+    if (!o.about.empty()) input::set_point(requested, o.about);  // checked by the command line
+    if (!o.axes.empty()) input::set_axes(requested, o.axes);
+    const input::MatricesAbout about = input::matrices_about(r, input::resolve(requested, r));
+    sections[spec.name] = output::section_result_json(mesh, r, about, c.units);
     if (!o.json) print_section(spec, mesh, r, requested, about, c.units);
     if (!o.out_dir.empty()) {
-      io::write_section_csvs(dir, spec.name, mesh, r, about);
-      if (o.plots) io::draw_section_plots(dir, spec.name);
+      output::write_section_csvs(dir, spec.name, mesh, r, about);
+      if (o.plots) output::draw_section_plots(dir, spec.name);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const io::Json doc = {{"rota_version", kVersion},
+  const input::Json doc = {{"rota_version", kVersion},
                         {"command", "section"},
                         {"case", o.case_file},
                         {"input_sha256", sha256_hex(text)},
@@ -129,10 +129,10 @@ int run_section(const SectionOptions& o) {
                         {"wall_time_s", wall},
                         {"sections", sections}};
   if (!o.out_dir.empty()) {
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return 0;
 }
 

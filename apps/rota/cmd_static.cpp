@@ -6,19 +6,19 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
-#include "rota/io/blade_output.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/section_output.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/output/blade_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 namespace rota::app {
 namespace {
 
-void print_static(const BladeRun& run, const analysis::StaticResult& r) {
+void print_static(const BladeRun& run, const structure::StaticResult& r) {
   print_blade_header("Static equilibrium", run);
-  const io::UnitLabels u = io::unit_labels(run.c.units);
+  const output::UnitLabels u = output::unit_labels(run.c.units);
   std::cout << fmt::format("{:>5} {:>4} {:>11} {:>11} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12}\n", "node",
                            "part", "r", "s", "u1", "u2", "u3", "twist", "slope_flap", "slope_lag");
   for (std::size_t i = 0; i < r.stations.size(); ++i) {
@@ -33,7 +33,7 @@ void print_static(const BladeRun& run, const analysis::StaticResult& r) {
                            t.u1, u.length, t.u2, u.length, t.u3, u.length, t.twist, t.slope_flap, t.slope_lag);
   std::cout << fmt::format("Newton: {} iterations in {} load step{}, residual {:.3e} {}{}\n", r.iterations,
                            r.load_steps, r.load_steps == 1 ? "" : "s", r.residual_norm, u.force,
-                           r.convergence.accepted_by == analysis::Convergence::AcceptedBy::floor
+                           r.convergence.accepted_by == numerics::Convergence::AcceptedBy::floor
                                ? " (at the round-off floor, above the tolerance)"
                                : "");
 }
@@ -48,17 +48,17 @@ int run_static(const BladeOptions& o) {
 
   const beam::BladeModel model(run.structure);
   spdlog::info("static equilibrium: {} degrees of freedom", model.dofs());
-  const analysis::StaticResult r = analysis::solve_static(model);  // ConvergenceError: exit 3
+  const structure::StaticResult r = structure::solve_static(model);  // ConvergenceError: exit 3
 
-  const io::Json doc = result_document("static", run, seconds_since(t0), io::static_result_json(r));
+  const input::Json doc = result_document("static", run, seconds_since(t0), output::static_result_json(r));
   if (!o.json) print_static(run, r);
   if (!o.out_dir.empty()) {
-    io::write_static_csvs(dir, r);
-    io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-    if (o.plots) io::draw_blade_plots(dir, "static");
+    output::write_static_csvs(dir, r);
+    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(dir, "static");
     spdlog::info("results written to {}", dir.string());
   }
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return 0;
 }
 

@@ -9,22 +9,22 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
-#include "rota/io/json_text.hpp"
 #include "progress.hpp"
-#include "rota/analysis/sweep.hpp"
-#include "rota/core/version.hpp"
-#include "rota/io/blade_output.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/plots.hpp"
-#include "rota/io/section_output.hpp"
-#include "rota/io/sweep_output.hpp"
 #include "sweep_analyses.hpp"
+#include "rota/core/version.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/json_text.hpp"
+#include "rota/output/blade_output.hpp"
+#include "rota/output/plots.hpp"
+#include "rota/output/section_output.hpp"
+#include "rota/output/sweep_output.hpp"
+#include "rota/study/sweep.hpp"
 
 namespace rota::app {
 namespace {
 
-using analysis::SweepBranch;
-using analysis::SweepPoint;
+using study::SweepBranch;
+using study::SweepPoint;
 
 // What a run is: the case as given, the parameter and the analysis.
 struct Sweep {
@@ -40,32 +40,32 @@ std::vector<SweepPoint> solve(const Sweep& s) {
   // Each point re-reads the whole edited case, so that everything derived from the parameter
   // (a section's stiffness, a uniform blade's tuning) follows it.
   auto edited = [&s, &file](double value) {
-    BladeRun run = parse_blade_run(io::with_parameter(s.nominal.text, file, s.options.param, value), file);
+    BladeRun run = parse_blade_run(input::with_parameter(s.nominal.text, file, s.options.param, value), file);
     run.structure = s.analysis.structure(run.c, run.spec);
     return run;
   };
   auto progress = progress_reporter("sweep");
   const QuietLogs quiet;
   if (s.analysis.continued) {  // by continuation: a thread's points in order, each from the last
-    auto point = [&](double value, analysis::SweepState& state) { return s.analysis.continued(edited(value), state); };
-    return analysis::run_sweep_continued(s.values, point, s.options.threads, progress);
+    auto point = [&](double value, study::SweepState& state) { return s.analysis.continued(edited(value), state); };
+    return study::run_sweep_continued(s.values, point, s.options.threads, progress);
   }
   auto point = [&](double value) { return s.analysis.point(edited(value)); };
-  return analysis::run_sweep(s.values, point, s.options.threads, progress);
+  return study::run_sweep(s.values, point, s.options.threads, progress);
 }
 
-io::Json document(const Sweep& s, const std::vector<SweepPoint>& points, const std::vector<SweepBranch>& branches,
+input::Json document(const Sweep& s, const std::vector<SweepPoint>& points, const std::vector<SweepBranch>& branches,
                   double wall_time_s) {
-  io::Json doc = {{"rota_version", kVersion},
+  input::Json doc = {{"rota_version", kVersion},
                   {"command", "sweep"},
                   {"case", s.options.case_file},
                   {"input_sha256", sha256_hex(s.nominal.text)},
-                  {"units", io::blade_units_json(s.nominal.c.units)},
+                  {"units", output::blade_units_json(s.nominal.c.units)},
                   {"wall_time_s", wall_time_s},
                   {"param", s.options.param},
                   {"param_in_case", s.nominal_value},
                   {"analysis", s.analysis.name}};
-  const io::Json result = io::sweep_result_json(points, branches);  // named: items() does not keep it alive
+  const input::Json result = output::sweep_result_json(points, branches);  // named: items() does not keep it alive
   for (const auto& [key, value] : result.items()) doc[key] = value;
   return doc;
 }
@@ -116,7 +116,7 @@ struct Table {
 
 Table table_columns(const std::vector<SweepPoint>& points, const std::vector<SweepBranch>& branches) {
   Table t;
-  t.scalars = analysis::scalar_names(points);
+  t.scalars = study::scalar_names(points);
   t.names.push_back("value");
   t.names.insert(t.names.end(), t.scalars.begin(), t.scalars.end());
   for (const SweepBranch& b : branches) {
@@ -133,7 +133,7 @@ void print_row(const Table& t, const SweepPoint& p, std::size_t k, const std::ve
     std::cout << "  failed (see stderr)\n";
     return;
   }
-  for (const std::string& n : t.scalars) std::cout << column(analysis::scalar(p, n), t.width(i++));
+  for (const std::string& n : t.scalars) std::cout << column(study::scalar(p, n), t.width(i++));
   for (const SweepBranch& b : branches) {
     if (has_real_parts(b)) std::cout << column(b.real_per_rev[k], t.width(i++));
     std::cout << column(b.imag_per_rev[k], t.width(i++));
@@ -162,12 +162,12 @@ void print_table(const Sweep& s, const std::vector<SweepPoint>& points, const st
 }
 
 void write_files(const Sweep& s, const std::vector<SweepPoint>& points, const std::vector<SweepBranch>& branches,
-                 const io::Json& doc) {
+                 const input::Json& doc) {
   const std::filesystem::path dir = s.options.out_dir;
   std::filesystem::create_directories(dir);
-  io::write_sweep_csv(dir, points, branches);
-  io::write_file_atomic(dir / "result.json", io::json_text(doc) + "\n");
-  if (s.options.plots) io::draw_sweep_plots(dir);
+  output::write_sweep_csv(dir, points, branches);
+  output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
+  if (s.options.plots) output::draw_sweep_plots(dir);
   spdlog::info("results written to {}", dir.string());
 }
 
@@ -189,19 +189,19 @@ int report_failures(const Sweep& s, const std::vector<SweepPoint>& points) {
 int run_sweep(const SweepOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const BladeRun nominal = read_blade_run(o.case_file);
-  const double nominal_value = io::parameter_value(nominal.text, o.case_file, o.param);  // a bad path: exit 2
+  const double nominal_value = input::parameter_value(nominal.text, o.case_file, o.param);  // a bad path: exit 2
   const SweepAnalysis& chosen = o.analysis.empty() ? default_sweep_analysis(nominal.c) : sweep_analysis(o.analysis);
   const Sweep s{o, nominal, nominal_value, parse_sweep_values(o.values), chosen};
   spdlog::info("sweep of {} over {} values from {:g} to {:g}: {} analysis", o.param, s.values.size(), s.values.front(),
                s.values.back(), chosen.name);
 
   const std::vector<SweepPoint> points = solve(s);
-  const std::vector<SweepBranch> branches = analysis::track_modes(points, chosen.follow_labels);
+  const std::vector<SweepBranch> branches = study::track_modes(points, chosen.follow_labels);
   warn_weak_correlation(s, points, branches);
-  const io::Json doc = document(s, points, branches, seconds_since(t0));
+  const input::Json doc = document(s, points, branches, seconds_since(t0));
   if (!o.json) print_table(s, points, branches);
   if (!o.out_dir.empty()) write_files(s, points, branches, doc);
-  if (o.json) std::cout << io::json_text(doc) << "\n";
+  if (o.json) std::cout << input::json_text(doc) << "\n";
   return report_failures(s, points) > 0 ? int(ExitCode::not_converged) : 0;
 }
 

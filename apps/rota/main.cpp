@@ -14,22 +14,22 @@
 
 #include "cmd_common.hpp"
 #include "sweep_analyses.hpp"
-#include "rota/core/blas_threads.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/resource_error.hpp"
 #include "rota/core/version.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/reference.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/reference.hpp"
+#include "rota/numerics/blas_threads.hpp"
 
 namespace {
 
 int code(rota::ExitCode c) { return static_cast<int>(c); }
 
 // A CLI11 check from a reference setter, so that a bad --about or --axes is a usage error.
-CLI::Validator reference_check(void (*set)(rota::io::Reference&, const std::string&), const char* name) {
+CLI::Validator reference_check(void (*set)(rota::input::Reference&, const std::string&), const char* name) {
   return CLI::Validator(
       [set](std::string& text) {
-        rota::io::Reference ref;
+        rota::input::Reference ref;
         try {
           set(ref, text);
         } catch (const std::invalid_argument& e) {
@@ -65,11 +65,11 @@ int run(int argc, char** argv) {
   sec->add_option("--about", so.about,
                   "report the matrices about this point: origin, shear_center, tension_center, "
                   "mass_center or X2,X3 (overrides the case file)")
-      ->check(reference_check(rota::io::set_point, "POINT"));
+      ->check(reference_check(rota::input::set_point, "POINT"));
   sec->add_option("--axes", so.axes,
                   "report the matrices in these axes: section, principal or an angle in degrees "
                   "from x2 toward x3 (overrides the case file)")
-      ->check(reference_check(rota::io::set_axes, "AXES"));
+      ->check(reference_check(rota::input::set_axes, "AXES"));
 
   // The blade analyses share their options.
   rota::app::BladeOptions bo;
@@ -88,9 +88,9 @@ int run(int argc, char** argv) {
   CLI::App* fan = blade_command("fan", "fan diagram: rotating frequencies against rotor speed");
   blade_command("hover", "hover: aeroelastic equilibrium (trim, inflow, deflections) and stability eigenvalues");
   CLI::Option* modes_count = modes->add_option("--count", count, "number of modes (overrides modes.count)")
-                                 ->check(CLI::Range(1, rota::io::kMaxModes));
+                                 ->check(CLI::Range(1, rota::input::kMaxModes));
   CLI::Option* fan_count = fan->add_option("--count", count, "number of modes (overrides modes.count)")
-                               ->check(CLI::Range(1, rota::io::kMaxModes));
+                               ->check(CLI::Range(1, rota::input::kMaxModes));
   fan->add_option("--rpm", bo.rpm,
                   "speeds START:STOP:STEP in rpm (default: 0 to 1.2 times the case's rpm in 25 steps)")
       ->check(CLI::Validator(
@@ -216,7 +216,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // Logs go to stderr so that stdout carries only results (tables or the JSON document).
-  rota::single_threaded_blas();  // ROTA parallelizes over points itself (core/blas_threads.hpp)
+  rota::numerics::single_threaded_blas();  // ROTA parallelizes over points itself (numerics/blas_threads.hpp)
   auto logger = spdlog::stderr_logger_mt("rota");
   logger->set_pattern("%l: %v");
   spdlog::set_default_logger(logger);

@@ -1,8 +1,8 @@
 // rota_study: the parametric free-vibration studies of the two composite hingeless blades
 // (NASA CR-4665, cases H1 and H2; docs/studies.md). For each blade file
 //   examples/composite_blade_single_cell.yaml, examples/composite_blade_two_cell.yaml
-// it reads the materials and the box section (io::load_case) and the rotor/blade numbers
-// (io::structural_case), builds the uniform blade in C++ through the section solver, and
+// it reads the materials and the box section (input::load_case) and the rotor/blade numbers
+// (input::structural_case), builds the uniform blade in C++ through the section solver, and
 // writes into the output directory (default examples/studies/), per blade:
 //   <blade>_lambda_h.csv/.png   frequencies (per rev) vs the horizontal-wall ply angle, vertical at 0
 //   <blade>_lambda_v.csv/.png   vs the vertical-wall ply angle (web included), horizontal at 0
@@ -30,11 +30,11 @@
 #include <string>
 #include <vector>
 
-#include "rota/core/blas_threads.hpp"
-#include "rota/analysis/composite_study.hpp"
 #include "rota/core/error.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/numerics/blas_threads.hpp"
+#include "rota/study/composite_study.hpp"
 
 extern char** environ;
 
@@ -57,7 +57,7 @@ std::vector<double> range(double from, double to, double step) {
 }
 
 // The box section the blade's first station names (or the case's only section).
-const section::SectionSpec& blade_section(const io::Case& c) {
+const section::SectionSpec& blade_section(const input::Case& c) {
   std::string name;
   const YAML::Node st = c.root["blade"]["stations"];
   if (st.IsSequence() && st.size() > 0 && st[0]["section"]) name = st[0]["section"].as<std::string>();
@@ -97,7 +97,7 @@ bool plot(const std::vector<std::string>& csvs) {
   return true;
 }
 
-void summary(const std::string& blade, const analysis::ParametricStudy& s) {
+void summary(const std::string& blade, const study::ParametricStudy& s) {
   std::cout << fmt::format("{} {} ({} values, min MAC {:.3f})\n", blade, s.parameter, s.values.size(), s.min_mac());
   for (const auto& b : s.branches) {
     double lo = INFINITY, hi = -INFINITY;
@@ -143,10 +143,10 @@ int run(int argc, char** argv) {
   for (const BladeFile& bf : kBlades) {
     if (!only.empty() && only != bf.name) continue;
     const auto t0 = std::chrono::steady_clock::now();
-    const io::Case c = io::load_case((fs::path(examples) / bf.file).string());
+    const input::Case c = input::load_case((fs::path(examples) / bf.file).string());
     const section::SectionSpec base = blade_section(c);
-    const analysis::BladeLayout layout = analysis::blade_layout(io::structural_case(c));
-    const beam::BeamSection baseline = analysis::analyse_section(base, c.materials);
+    const study::BladeLayout layout = study::blade_layout(input::structural_case(c));
+    const beam::BeamSection baseline = study::analyse_section(base, c.materials);
     std::cout << fmt::format(
         "{}: R = {:g}, {:g} rpm, e = {:g}, tip {:g} ({} el.), {} straight elements; section {}: m = {:.4g}, "
         "EA = {:.4g}, GJ = {:.4g}, EI_flap = {:.4g}, EI_lag = {:.4g}\n",
@@ -158,33 +158,33 @@ int run(int argc, char** argv) {
       return [&, horizontal](double angle) {
         section::SectionSpec spec = base;
         const auto& box = std::get<section::BoxSpec>(base.geometry);
-        spec.geometry = horizontal ? analysis::with_wall_angles(box, angle, 0.0)
-                                   : analysis::with_wall_angles(box, 0.0, angle);
-        return analysis::uniform_blade_case(layout, analysis::analyse_section(spec, c.materials), base.name);
+        spec.geometry = horizontal ? study::with_wall_angles(box, angle, 0.0)
+                                   : study::with_wall_angles(box, 0.0, angle);
+        return study::uniform_blade_case(layout, study::analyse_section(spec, c.materials), base.name);
       };
     };
     auto tip_builder = [&](bool sweep) {
       return [&, sweep](double angle) {
-        analysis::BladeLayout l = layout;
+        study::BladeLayout l = layout;
         (sweep ? l.tip.sweep_deg : l.tip.anhedral_deg) = angle;
-        return analysis::uniform_blade_case(l, baseline, base.name);
+        return study::uniform_blade_case(l, baseline, base.name);
       };
     };
-    analysis::StudyOptions o;
+    study::StudyOptions o;
     o.modes = modes;
     o.threads = threads;
     struct Job {
       const char* suffix;
       const char* parameter;
       const std::vector<double>* values;
-      analysis::CaseBuilder build;
+      study::CaseBuilder build;
     };
     const std::vector<Job> jobs = {{"lambda_h", "lambda_h_deg", &plies, ply_builder(true)},
                                    {"lambda_v", "lambda_v_deg", &plies, ply_builder(false)},
                                    {"sweep", "sweep_deg", &sweeps, tip_builder(true)},
                                    {"anhedral", "anhedral_deg", &anhedrals, tip_builder(false)}};
     for (const Job& j : jobs) {
-      const analysis::ParametricStudy s = analysis::run_parametric_study(j.parameter, *j.values, j.build, o);
+      const study::ParametricStudy s = study::run_parametric_study(j.parameter, *j.values, j.build, o);
       const std::string path = (fs::path(out_dir) / (bf.name + "_" + j.suffix + ".csv")).string();
       std::ofstream out(path);
       if (!out) throw std::runtime_error("cannot write " + path);
@@ -206,7 +206,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  rota::single_threaded_blas();  // ROTA parallelizes over points itself (core/blas_threads.hpp)
+  rota::numerics::single_threaded_blas();  // ROTA parallelizes over points itself (numerics/blas_threads.hpp)
   auto logger = spdlog::stderr_logger_mt("rota_study");
   logger->set_pattern("%l: %v");
   spdlog::set_default_logger(logger);

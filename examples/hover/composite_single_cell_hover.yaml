@@ -15,7 +15,7 @@
 # 425 rpm, AS4/3501-6 graphite/epoxy box spar 90 x 32 mm, lumped non-structural mass, 8 % R tip
 # element; 1L 0.72, 1F 1.10, 2F 2.96, 2L 4.15, 1T 4.38 /rev in vacuo at zero ply angle). The blade
 # definition below is that file's, unchanged except for the title.
-# Layup convention (analysis::with_wall_angles, docs/studies.md): vertical walls Lambda_v = right
+# Layup convention (study::with_wall_angles, docs/studies.md): vertical walls Lambda_v = right
 # (leading-edge side) +Lambda_v, left -Lambda_v; horizontal walls Lambda_h = top +Lambda_h,
 # bottom -Lambda_h (ROTA ply angles): fibres of opposite walls parallel in space.
 # Aerodynamics and hover condition [L, UCLA-type baseline]: Lock number 5.5 and

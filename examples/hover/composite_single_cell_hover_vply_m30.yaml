@@ -13,7 +13,7 @@
 # element; 1L 0.72, 1F 1.10, 2F 2.96, 2L 4.15, 1T 4.38 /rev in vacuo at zero ply angle). The blade
 # definition below is that file's, unchanged except for the title, and the ply angles of the
 # vertical walls (the `right` and `left` as4 entries: -30 and +30 deg).
-# Layup convention (analysis::with_wall_angles, docs/studies.md): vertical walls Lambda_v = right
+# Layup convention (study::with_wall_angles, docs/studies.md): vertical walls Lambda_v = right
 # (leading-edge side) +Lambda_v, left -Lambda_v; horizontal walls Lambda_h = top +Lambda_h,
 # bottom -Lambda_h (ROTA ply angles): fibres of opposite walls parallel in space.
 # Aerodynamics and hover condition [L, UCLA-type baseline]: Lock number 5.5 and

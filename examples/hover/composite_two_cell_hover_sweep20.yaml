@@ -12,7 +12,7 @@
 # non-structural mass, 8 % R tip element; 1L 0.77, 1F 1.10, 2F 2.97, 1T 4.07, 2L 4.47 /rev in
 # vacuo at zero ply angle). The blade definition below is that file's, unchanged except for the
 # title, and the tip sweep (20 deg).
-# Layup convention (analysis::with_wall_angles, docs/studies.md): horizontal walls Lambda_h = top
+# Layup convention (study::with_wall_angles, docs/studies.md): horizontal walls Lambda_h = top
 # +Lambda_h, bottom -Lambda_h; vertical walls Lambda_v = right (leading-edge side) +Lambda_v, left
 # -Lambda_v, web +Lambda_v (ROTA ply angles): fibres of opposite walls parallel in space.
 # Aerodynamics and hover condition [L, UCLA-type baseline]: Lock number 5.5 and

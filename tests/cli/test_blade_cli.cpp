@@ -14,7 +14,7 @@
 
 #include "cli_support.hpp"
 #include "rota/core/version.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
 
 namespace {
 
@@ -250,7 +250,7 @@ TEST(BladeCaseMutation, SeededMutationsOnlyEverThrowInputError) {
       }
     }
     try {
-      rota::io::parse_case(text, "mutant.yaml");
+      rota::input::parse_case(text, "mutant.yaml");
     } catch (const rota::InputError& err) {
       ++rejected;
       EXPECT_GT(err.where().line, 0) << "no line for: " << err.what() << "\n--- text ---\n" << text;

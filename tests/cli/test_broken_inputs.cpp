@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
 
 namespace {
 
@@ -247,7 +247,7 @@ TEST(BrokenInputsMutation, SeededMutationsOnlyEverThrowInputError) {
       }
     }
     try {
-      rota::io::parse_case(text, "mutant.yaml");
+      rota::input::parse_case(text, "mutant.yaml");
       ++accepted;
     } catch (const rota::InputError& err) {
       ++rejected;

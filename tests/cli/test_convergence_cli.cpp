@@ -29,7 +29,9 @@ void expect_convergence_block(const nlohmann::json& c, const std::string& where)
   EXPECT_GT(c["floor"].get<double>(), 0.0) << where;
   EXPECT_GT(c["tolerance"].get<double>(), 0.0) << where;
   EXPECT_GE(c["residual"].get<double>(), 0.0) << where;
-  if (by == "tolerance") EXPECT_LE(c["residual"].get<double>(), c["tolerance"].get<double>()) << where;
+  if (by == "tolerance") {
+    EXPECT_LE(c["residual"].get<double>(), c["tolerance"].get<double>()) << where;
+  }
 }
 
 }  // namespace

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/design_case.hpp"
-#include "rota/io/optimization_case.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/design_case.hpp"
+#include "rota/input/optimization_case.hpp"
 #include "rota/optimize/design_evaluation.hpp"
 
 namespace rota::test {
@@ -27,15 +27,15 @@ inline std::string optimization_case(const std::string& name) {
 }
 
 // The design problem of the case text (`file` names it in messages).
-inline io::OptimizationSpec optimization_spec(const std::string& text, const std::string& file) {
-  const io::Case c = io::parse_case(text, file);
-  return io::read_optimization(c, text, io::required_blade(c));
+inline input::OptimizationSpec optimization_spec(const std::string& text, const std::string& file) {
+  const input::Case c = input::parse_case(text, file);
+  return input::read_optimization(c, text, input::required_blade(c));
 }
 
 inline std::unique_ptr<optimize::DesignEvaluator> design_evaluator(const std::string& text, const std::string& file,
                                                                    int threads = 1) {
-  io::OptimizationSpec s = optimization_spec(text, file);
-  optimize::DesignBuilder b = io::design_builder(text, file, s.problem.variables);
+  input::OptimizationSpec s = optimization_spec(text, file);
+  optimize::DesignBuilder b = input::design_builder(text, file, s.problem.variables);
   return std::make_unique<optimize::DesignEvaluator>(std::move(s.problem), std::move(b), threads);
 }
 

@@ -1,4 +1,4 @@
-// The band factorizations (analysis/banded_solver.hpp), both kernels, against Eigen's dense
+// The band factorizations (numerics/banded_solver.hpp), both kernels, against Eigen's dense
 // PartialPivLU and LLT on random band matrices (fixed seeds), a matrix that cannot be factored
 // without row interchanges, and singular / indefinite matrices.
 #include <gtest/gtest.h>
@@ -11,11 +11,11 @@
 #include <tuple>
 #include <vector>
 
-#include "rota/analysis/banded_solver.hpp"
+#include "rota/numerics/banded_solver.hpp"
 
-using rota::analysis::BandedLU;
-using rota::analysis::BandKernel;
-using rota::analysis::SymmetricBand;
+using rota::numerics::BandedLU;
+using rota::numerics::BandKernel;
+using rota::numerics::SymmetricBand;
 
 namespace {
 

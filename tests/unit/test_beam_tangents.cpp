@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 #include "../beam_support.hpp"
 #include "rota/beam/point_tangents.hpp"
 
@@ -132,7 +132,7 @@ TEST(BeamTangents, SymmetricStiffnessAndSkewCoriolisAtEquilibrium) {
   StructuralCase c = swept_case();
   c.loads.tip_moment = Eigen::Vector3d::Zero();  // a dead moment is not conservative
   const BladeModel model(c);
-  const analysis::StaticResult eq = analysis::solve_static(model);
+  const structure::StaticResult eq = structure::solve_static(model);
   const Tangents t = model.tangents(eq.q);
   const double k = t.K.cwiseAbs().maxCoeff(), m = t.M.cwiseAbs().maxCoeff(), g = t.C.cwiseAbs().maxCoeff();
   EXPECT_LT((t.K - t.K.transpose()).cwiseAbs().maxCoeff() / k, 1e-9);
@@ -148,7 +148,7 @@ TEST(BeamTangents, LinearFreeVibrationConservesEnergy) {
   StructuralCase c = swept_case();
   c.loads = {};
   const BladeModel model(c);
-  const analysis::StaticResult eq = analysis::solve_static(model);
+  const structure::StaticResult eq = structure::solve_static(model);
   Tangents t = model.tangents(eq.q);
   const int n = model.dofs();
   // a well-conditioned mass: the massless dofs get a small inertia (does not affect the check)

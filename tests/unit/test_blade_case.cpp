@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "rota/beam/beam_section.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/resolved_case.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/resolved_case.hpp"
 
 namespace {
 
@@ -19,13 +19,13 @@ sections:
   bar: {type: rectangle, width: 0.1, height: 0.02, material: alu, mesh: {divisions: 4}}
 )";
 
-io::Case parse(const std::string& rest, bool with_sections = true) {
-  return io::parse_case((with_sections ? std::string(kHeader) : std::string("rota: 1\nunits: SI\n")) + rest,
+input::Case parse(const std::string& rest, bool with_sections = true) {
+  return input::parse_case((with_sections ? std::string(kHeader) : std::string("rota: 1\nunits: SI\n")) + rest,
                         "blade.yaml");
 }
 
-io::BladeSpec blade_of(const io::Case& c) {
-  auto b = io::read_blade(c);
+input::BladeSpec blade_of(const input::Case& c) {
+  auto b = input::read_blade(c);
   if (!b) throw std::runtime_error("no blade");
   return *b;
 }
@@ -36,20 +36,20 @@ blade:
 )";
 
 TEST(BladeCase, NoBladeIsNotAnError) {
-  const io::Case c = parse("");
+  const input::Case c = parse("");
   EXPECT_FALSE(c.has_blade());
-  EXPECT_FALSE(io::read_blade(c).has_value());
-  EXPECT_THROW(io::structural_case(c), InputError);
-  const io::Json j = io::resolved_case_json(c);
+  EXPECT_FALSE(input::read_blade(c).has_value());
+  EXPECT_THROW(input::structural_case(c), InputError);
+  const input::Json j = input::resolved_case_json(c);
   EXPECT_FALSE(j.contains("blade"));
   EXPECT_FALSE(j.contains("rotor"));
 }
 
 TEST(BladeCase, UniformFormAndEveryDefault) {
-  const io::Case c = parse(kUniform, false);  // no materials, no sections: a blade alone is a case
+  const input::Case c = parse(kUniform, false);  // no materials, no sections: a blade alone is a case
   EXPECT_TRUE(c.sections.empty());
   ASSERT_TRUE(c.has_blade());
-  const io::BladeSpec b = blade_of(c);
+  const input::BladeSpec b = blade_of(c);
   EXPECT_EQ(b.rotor.blades, 4);
   EXPECT_DOUBLE_EQ(b.rotor.radius, 4.91);
   EXPECT_DOUBLE_EQ(b.rotor.rpm, 425);
@@ -74,7 +74,7 @@ TEST(BladeCase, UniformFormAndEveryDefault) {
   EXPECT_DOUBLE_EQ(b.uniform->lag_per_rev, 0.732);
   EXPECT_DOUBLE_EQ(b.uniform->torsion_per_rev, 3.17);
   EXPECT_DOUBLE_EQ(b.uniform->mass_per_length, 6.46);
-  EXPECT_DOUBLE_EQ(b.uniform->radius_of_gyration, io::kDefaultRadiusOfGyration * 4.91);
+  EXPECT_DOUBLE_EQ(b.uniform->radius_of_gyration, input::kDefaultRadiusOfGyration * 4.91);
   EXPECT_DOUBLE_EQ(b.uniform->axial_to_flap, 0.0);
   EXPECT_EQ(b.loads.tip_force, Eigen::Vector3d::Zero());
   EXPECT_EQ(b.loads.tip_moment, Eigen::Vector3d::Zero());
@@ -82,7 +82,7 @@ TEST(BladeCase, UniformFormAndEveryDefault) {
   EXPECT_EQ(b.modes.count, 10);
   EXPECT_TRUE(b.modes.gyroscopic);
 
-  const io::Json j = io::resolved_case_json(c);
+  const input::Json j = input::resolved_case_json(c);
   EXPECT_EQ(j["rotor"]["blades"], 4);
   EXPECT_EQ(j["blade"]["root"], "hingeless");
   EXPECT_DOUBLE_EQ(j["blade"]["uniform"]["radius_of_gyration"].get<double>(), 0.025 * 4.91);
@@ -93,7 +93,7 @@ TEST(BladeCase, UniformFormAndEveryDefault) {
 }
 
 TEST(BladeCase, PropertiesStationBecomesFromEngineering) {
-  const io::Case c = parse(R"(rotor: {radius: 5, rpm: 300, root_offset: 0.5}
+  const input::Case c = parse(R"(rotor: {radius: 5, rpm: 300, root_offset: 0.5}
 blade:
   stations:
     - r: 0.5
@@ -101,10 +101,10 @@ blade:
                    GA_lag: 1.0e7, mass_centre: [0.02, 0.001], tension_centre: [-0.01, 0], warping_stiffness: 5}
     - {r: 5, properties: {EA: 1.0e8, GJ: 2.0e4, EI_flap: 3.0e4, EI_lag: 4.0e5, mass: 10, k_m1: 0.01, k_m2: 0.05}}
 )");
-  const io::BladeSpec b = blade_of(c);
+  const input::BladeSpec b = blade_of(c);
   ASSERT_EQ(b.stations.size(), 2u);
-  const io::StationSpec& s = b.stations[0];
-  EXPECT_EQ(s.form, io::StationSpec::Form::properties);
+  const input::StationSpec& s = b.stations[0];
+  EXPECT_EQ(s.form, input::StationSpec::Form::properties);
   EXPECT_EQ(s.where.line, 10);
   EXPECT_DOUBLE_EQ(s.properties.GA_lag, 1.0e7);
   EXPECT_DOUBLE_EQ(s.properties.GA_flap, 0.0);  // default: shear rigid
@@ -113,7 +113,7 @@ blade:
   EXPECT_DOUBLE_EQ(s.properties.warping_stiffness, 5);
   EXPECT_EQ(b.stations[1].properties.mass_centre, Eigen::Vector2d::Zero());
 
-  const beam::StructuralCase sc = io::structural_case(c);
+  const beam::StructuralCase sc = input::structural_case(c);
   ASSERT_EQ(sc.blade.stations.size(), 2u);
   EXPECT_DOUBLE_EQ(sc.blade.stations[1].r, 5.0);
   const beam::BeamSection expected = beam::from_engineering(s.properties);
@@ -122,13 +122,13 @@ blade:
   EXPECT_DOUBLE_EQ(sc.rotor.radius, 5);
   EXPECT_DOUBLE_EQ(sc.rotor.rpm, 300);
 
-  const io::Json j = io::resolved_case_json(c);
+  const input::Json j = input::resolved_case_json(c);
   EXPECT_DOUBLE_EQ(j["blade"]["stations"][1]["properties"]["GA_flap"].get<double>(), 0.0);
-  EXPECT_EQ(j["blade"]["stations"][1]["properties"]["mass_centre"], io::Json::array({0.0, 0.0}));
+  EXPECT_EQ(j["blade"]["stations"][1]["properties"]["mass_centre"], input::Json::array({0.0, 0.0}));
 }
 
 TEST(BladeCase, MatrixStationIsSymmetrizedAndConverted) {
-  const io::Case c = parse(R"(rotor: {radius: 5, rpm: 300}
+  const input::Case c = parse(R"(rotor: {radius: 5, rpm: 300}
 blade:
   stations:
     - r: 0
@@ -137,13 +137,13 @@ blade:
       mass_matrix: [[10, 0, 0, 0, 0, -0.2], [0, 10, 0, 0, 0, 0], [0, 0, 10, 0, 0, 0],
                     [0, 0, 0, 0.026, 0, 0], [0, 0, 0, 0, 0.001, 0], [-0.2, 0, 0, 0, 0, 0.025]]
 )");
-  const io::BladeSpec b = blade_of(c);
+  const input::BladeSpec b = blade_of(c);
   ASSERT_EQ(b.stations.size(), 1u);
-  const io::StationSpec& s = b.stations[0];
-  EXPECT_EQ(s.form, io::StationSpec::Form::matrices);
+  const input::StationSpec& s = b.stations[0];
+  EXPECT_EQ(s.form, input::StationSpec::Form::matrices);
   EXPECT_DOUBLE_EQ(s.stiffness(3, 5), s.stiffness(5, 3));  // symmetric within rounding: symmetrized
   EXPECT_NEAR(s.stiffness(3, 5), 100.00005, 1e-9);
-  const beam::StructuralCase sc = io::structural_case(c);
+  const beam::StructuralCase sc = input::structural_case(c);
   const beam::BeamSection& bs = sc.blade.stations[0].section;
   EXPECT_DOUBLE_EQ(bs.mass, 10);
   EXPECT_NEAR(bs.mass_offset.x(), 0.02, 1e-12);  // M(0,5) = -m eta_m
@@ -151,17 +151,17 @@ blade:
 }
 
 TEST(BladeCase, SectionStationsAnalyseEachSectionOnce) {
-  const io::Case c = parse(R"(rotor: {radius: 2, rpm: 300, root_offset: 0.2}
+  const input::Case c = parse(R"(rotor: {radius: 2, rpm: 300, root_offset: 0.2}
 blade:
   elements: 4
   stations:
     - {r: 0.2, section: bar}
     - {r: 2.0, section: bar}
 )");
-  const io::BladeSpec b = blade_of(c);
-  EXPECT_EQ(b.stations[0].form, io::StationSpec::Form::section);
+  const input::BladeSpec b = blade_of(c);
+  EXPECT_EQ(b.stations[0].form, input::StationSpec::Form::section);
   EXPECT_EQ(b.stations[0].section, "bar");
-  const beam::StructuralCase sc = io::structural_case(c);
+  const beam::StructuralCase sc = input::structural_case(c);
   ASSERT_EQ(sc.blade.stations.size(), 2u);
   EXPECT_EQ(sc.blade.stations[0].label, "bar");
   // EA of the solid rectangle is E A, whatever the reference point.
@@ -171,7 +171,7 @@ blade:
 }
 
 TEST(BladeCase, PretwistTipRootLoadsModes) {
-  const io::Case c = parse(R"(rotor: {blades: 3, radius: 5, rpm: 300, root_offset: 0.5, precone_deg: 2.5, collective_deg: 8}
+  const input::Case c = parse(R"(rotor: {blades: 3, radius: 5, rpm: 300, root_offset: 0.5, precone_deg: 2.5, collective_deg: 8}
 blade:
   elements: 12
   pretwist_deg: [[0.5, 0], [3, -4], [5, -9]]
@@ -183,7 +183,7 @@ blade:
 loads: {tip: {force: [1, 2, 3], moment: [4, 5, 6]}, distributed: {force: [0, 0, -9.81]}}
 modes: {count: 6, gyroscopic: false}
 )");
-  const io::BladeSpec b = blade_of(c);
+  const input::BladeSpec b = blade_of(c);
   EXPECT_EQ(b.rotor.blades, 3);
   EXPECT_DOUBLE_EQ(b.rotor.precone_deg, 2.5);
   EXPECT_DOUBLE_EQ(b.rotor.collective_deg, 8);
@@ -209,19 +209,19 @@ modes: {count: 6, gyroscopic: false}
   EXPECT_EQ(b.modes.count, 6);
   EXPECT_FALSE(b.modes.gyroscopic);
 
-  const io::Json j = io::resolved_case_json(c);
+  const input::Json j = input::resolved_case_json(c);
   EXPECT_DOUBLE_EQ(j["blade"]["root"]["lag_hinge"]["offset"].get<double>(), 0.5);
   EXPECT_EQ(j["blade"]["pretwist_deg"].size(), 3u);
   EXPECT_EQ(j["blade"]["options"]["root_shear"], "simple");
 
   // The linear form.
-  const io::Case lin = parse(R"(rotor: {radius: 5, rpm: 300, root_offset: 0.5}
+  const input::Case lin = parse(R"(rotor: {radius: 5, rpm: 300, root_offset: 0.5}
 blade:
   pretwist_deg: {tip: -8}
   stations: [{r: 1, section: bar}]
   root: {flap_hinge: {}}
 )");
-  const io::BladeSpec bl = blade_of(lin);
+  const input::BladeSpec bl = blade_of(lin);
   ASSERT_EQ(bl.blade.pretwist.size(), 2u);
   EXPECT_EQ(bl.blade.pretwist[0], Eigen::Vector2d(0.5, 0));
   EXPECT_EQ(bl.blade.pretwist[1], Eigen::Vector2d(5, -8));
@@ -251,8 +251,8 @@ TEST(BladeCase, ExampleCasesResolve) {
   for (const char* name : {"uniform_blade_soft_inplane.yaml", "uniform_blade_stiff_inplane.yaml",
                            "epps_chandra_sweep0.yaml", "epps_chandra_sweep45.yaml"}) {
     SCOPED_TRACE(name);
-    const io::Case c = io::load_case(std::string(ROTA_EXAMPLES) + "/" + name);
-    const io::BladeSpec b = blade_of(c);
+    const input::Case c = input::load_case(std::string(ROTA_EXAMPLES) + "/" + name);
+    const input::BladeSpec b = blade_of(c);
     if (std::string(name).find("epps") == 0) {
       EXPECT_EQ(c.units, "US");
       EXPECT_DOUBLE_EQ(b.rotor.root_offset, 2.5);

@@ -1,4 +1,4 @@
-// Editing one number of a case file for a sweep (io/case_edit.hpp): nested keys, list indices,
+// Editing one number of a case file for a sweep (input/case_edit.hpp): nested keys, list indices,
 // named list items, the ply angle of a section, text kept as it was around the number, and bad
 // paths reported at the deepest node that exists.
 #include <gtest/gtest.h>
@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <variant>
 
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/case_file.hpp"
 
 namespace {
 
@@ -36,7 +36,7 @@ blade:
   tip: {length: 4, sweep_deg: 20, anhedral_deg: 0, elements: 2}
 )";
 
-io::BladeSpec blade(const std::string& text) { return io::required_blade(io::parse_case(text, "case.yaml")); }
+input::BladeSpec blade(const std::string& text) { return input::required_blade(input::parse_case(text, "case.yaml")); }
 
 // The InputError of `f`, which must throw one.
 template <class F>
@@ -51,20 +51,20 @@ InputError input_error(F f) {
 }
 
 InputError bad_path(const std::string& path) {
-  return input_error([&] { io::parameter_value(kCase, "case.yaml", path); });
+  return input_error([&] { input::parameter_value(kCase, "case.yaml", path); });
 }
 
 TEST(CaseEdit, ReadsNumbersAtNestedKeysAndIndices) {
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "rotor.rpm"), 425);
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "blade.tip.sweep_deg"), 20);
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "blade.stations.0.r"), 2);
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "blade.stations.1.properties.EI_flap"), 3.0e4);
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "sections.cus15.walls.all.0.angle"), 15);
-  EXPECT_EQ(io::parameter_value(kCase, "case.yaml", "materials.as4.E1"), 20.59e6);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "rotor.rpm"), 425);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "blade.tip.sweep_deg"), 20);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "blade.stations.0.r"), 2);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "blade.stations.1.properties.EI_flap"), 3.0e4);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "sections.cus15.walls.all.0.angle"), 15);
+  EXPECT_EQ(input::parameter_value(kCase, "case.yaml", "materials.as4.E1"), 20.59e6);
 }
 
 TEST(CaseEdit, ChangesOnlyTheNumber) {
-  const std::string edited = io::with_parameter(kCase, "case.yaml", "rotor.rpm", 300);
+  const std::string edited = input::with_parameter(kCase, "case.yaml", "rotor.rpm", 300);
   const std::string expected = "rotor: {blades: 4, radius: 40, rpm: 300, root_offset: 2}   # nominal speed\n";
   EXPECT_NE(edited.find(expected), std::string::npos) << edited;
   EXPECT_EQ(std::count(edited.begin(), edited.end(), '\n'), std::count(kCase.begin(), kCase.end(), '\n'));
@@ -73,17 +73,17 @@ TEST(CaseEdit, ChangesOnlyTheNumber) {
 }
 
 TEST(CaseEdit, NestedKeyAndListIndexReachTheModel) {
-  EXPECT_EQ(blade(io::with_parameter(kCase, "case.yaml", "blade.tip.sweep_deg", 35.5)).blade.tip.sweep_deg, 35.5);
-  const io::BladeSpec s = blade(io::with_parameter(kCase, "case.yaml", "blade.stations.1.r", 12.25));
+  EXPECT_EQ(blade(input::with_parameter(kCase, "case.yaml", "blade.tip.sweep_deg", 35.5)).blade.tip.sweep_deg, 35.5);
+  const input::BladeSpec s = blade(input::with_parameter(kCase, "case.yaml", "blade.stations.1.r", 12.25));
   ASSERT_EQ(s.stations.size(), 2u);
   EXPECT_EQ(s.stations[1].r, 12.25);
   EXPECT_EQ(s.stations[0].r, 2);
-  const io::BladeSpec p = blade(io::with_parameter(kCase, "case.yaml", "blade.stations.1.properties.GJ", 7.5e4));
+  const input::BladeSpec p = blade(input::with_parameter(kCase, "case.yaml", "blade.stations.1.properties.GJ", 7.5e4));
   EXPECT_EQ(p.stations[1].properties.GJ, 7.5e4);
 }
 
 TEST(CaseEdit, PlyAngleOfASectionChangesEveryRepeatedPly) {
-  const io::Case c = io::parse_case(io::with_parameter(kCase, "case.yaml", "sections.cus15.walls.all.0.angle", -30),
+  const input::Case c = input::parse_case(input::with_parameter(kCase, "case.yaml", "sections.cus15.walls.all.0.angle", -30),
                                     "case.yaml");
   const auto& box = std::get<section::BoxSpec>(c.find_section("cus15")->geometry);
   ASSERT_EQ(box.top.size(), 6u);
@@ -94,11 +94,11 @@ TEST(CaseEdit, PlyAngleOfASectionChangesEveryRepeatedPly) {
 
 TEST(CaseEdit, ValuesRoundTripExactly) {
   for (double v : {0.1, 1.0 / 3.0, 1e-5, 123456789.125, 2.5e20}) {
-    const std::string e = io::with_parameter(kCase, "case.yaml", "materials.as4.rho", v);
-    EXPECT_EQ(io::parameter_value(e, "case.yaml", "materials.as4.rho"), v);
+    const std::string e = input::with_parameter(kCase, "case.yaml", "materials.as4.rho", v);
+    EXPECT_EQ(input::parameter_value(e, "case.yaml", "materials.as4.rho"), v);
   }
   // an integer key takes an integer value written as one
-  const std::string e = io::with_parameter(kCase, "case.yaml", "blade.elements", 9);
+  const std::string e = input::with_parameter(kCase, "case.yaml", "blade.elements", 9);
   EXPECT_NE(e.find("  elements: 9\n"), std::string::npos);
   EXPECT_EQ(blade(e).blade.elements, 9);
 }
@@ -107,16 +107,16 @@ TEST(CaseEdit, ValuesRoundTripExactly) {
 TEST(CaseEdit, AnchoredNumberIsStillEdited) {
   std::string text = kCase;
   text.replace(text.find("radius: 40"), 10, "radius: &R 40");
-  const std::string edited = io::with_parameter(text, "case.yaml", "rotor.radius", 41.5);
+  const std::string edited = input::with_parameter(text, "case.yaml", "rotor.radius", 41.5);
   EXPECT_EQ(blade(edited).rotor.radius, 41.5);
   EXPECT_EQ(blade(edited).rotor.rpm, 425);
 }
 
 TEST(CaseEdit, ListItemsByName) {
   const std::string doc = "airfoils:\n  - {name: root, cl_alpha: 5.7}\n  - {name: tip, cl_alpha: 6.1}\n";
-  EXPECT_EQ(io::parameter_value(doc, "a.yaml", "airfoils.tip.cl_alpha"), 6.1);
-  EXPECT_EQ(io::parameter_value(doc, "a.yaml", "airfoils.0.cl_alpha"), 5.7);
-  const InputError e = input_error([&] { io::parameter_value(doc, "a.yaml", "airfoils.mid.cl_alpha"); });
+  EXPECT_EQ(input::parameter_value(doc, "a.yaml", "airfoils.tip.cl_alpha"), 6.1);
+  EXPECT_EQ(input::parameter_value(doc, "a.yaml", "airfoils.0.cl_alpha"), 5.7);
+  const InputError e = input_error([&] { input::parameter_value(doc, "a.yaml", "airfoils.mid.cl_alpha"); });
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 3);
   EXPECT_NE(e.message().find("airfoils.mid.cl_alpha: `airfoils` is a list of 2 items"), std::string::npos) << e.what();
@@ -166,12 +166,12 @@ TEST(CaseEdit, BadIndicesAndNonNumbers) {
 }
 
 TEST(CaseEdit, EditedCaseIsValidatedWhole) {
-  const InputError e = input_error([] { io::with_parameter(kCase, "case.yaml", "rotor.rpm", -5); });
+  const InputError e = input_error([] { input::with_parameter(kCase, "case.yaml", "rotor.rpm", -5); });
   EXPECT_EQ(e.where().line, 12);
   EXPECT_EQ(e.where().column, 37);
   EXPECT_NE(e.message().find("rotor.rpm"), std::string::npos) << e.what();
   EXPECT_NE(e.message().find(">= 0"), std::string::npos) << e.what();
-  const InputError integer = input_error([] { io::with_parameter(kCase, "case.yaml", "blade.elements", 6.5); });
+  const InputError integer = input_error([] { input::with_parameter(kCase, "case.yaml", "blade.elements", 6.5); });
   EXPECT_EQ(integer.where().line, 14);
 }
 
@@ -189,24 +189,24 @@ TEST(CaseEdit, TiedNumbersWithWildcardsAndSigns) {
               "    webs:\n"
               "      - {x2: 0.1, plies: [{material: as4, thickness: 0.005, angle: 1}]}\n");
   const std::string spec = "sections.cus15.walls.top.*.angle,-sections.cus15.walls.bottom.*.angle";
-  const std::string e = io::with_parameter(doc, "case.yaml", spec, 15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.top.0.angle"), 15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.top.1.angle"), 15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.0.angle"), -15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.1.angle"), -15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "sections.cus15.webs.0.plies.0.angle"), 1);  // not named
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", spec), 15);
-  EXPECT_EQ(io::parameter_value(e, "case.yaml", "-" + spec), -15);
+  const std::string e = input::with_parameter(doc, "case.yaml", spec, 15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "sections.cus15.walls.top.0.angle"), 15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "sections.cus15.walls.top.1.angle"), 15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.0.angle"), -15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "sections.cus15.walls.bottom.1.angle"), -15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "sections.cus15.webs.0.plies.0.angle"), 1);  // not named
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", spec), 15);
+  EXPECT_EQ(input::parameter_value(e, "case.yaml", "-" + spec), -15);
   // only the numbers changed: the same lines, the other keys as written
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), std::count(doc.begin(), doc.end(), '\n'));
   EXPECT_NE(e.find("thickness: 0.005, angle: -15}]"), std::string::npos) << e;
   // a `*` that reaches something that is not a number names the item
-  const InputError bad = input_error([&] { io::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.*.repeat"); });
+  const InputError bad = input_error([&] { input::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.*.repeat"); });
   EXPECT_NE(bad.message().find("`sections.cus15.walls.top.0` has no key `repeat`"), std::string::npos) << bad.what();
   const InputError twice = input_error(
-      [&] { io::with_parameter(doc, "case.yaml", "sections.cus15.walls.top.0.angle,sections.cus15.walls.top.*.angle", 1); });
+      [&] { input::with_parameter(doc, "case.yaml", "sections.cus15.walls.top.0.angle,sections.cus15.walls.top.*.angle", 1); });
   EXPECT_EQ(twice.where().line, 11);
   EXPECT_NE(twice.message().find("two terms of the parameter set this number"), std::string::npos) << twice.what();
-  const InputError empty = input_error([&] { io::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.0.angle,"); });
+  const InputError empty = input_error([&] { input::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.0.angle,"); });
   EXPECT_NE(empty.message().find("empty term"), std::string::npos) << empty.what();
 }

@@ -1,9 +1,9 @@
 // Case-file parsing: every section type and material kind, defaults, repeat expansion, locations.
 #include <gtest/gtest.h>
 
-#include "rota/io/case_file.hpp"
-#include "rota/io/resolved_case.hpp"
-#include "rota/io/schema.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/resolved_case.hpp"
+#include "rota/input/schema.hpp"
 
 namespace {
 
@@ -17,18 +17,18 @@ materials:
   alu: {E: 1.06e7, nu: 0.325, rho: 2.51e-4}
 )";
 
-io::Case parse(const std::string& sections) {
-  return io::parse_case(std::string(kMaterials) + "sections:\n" + sections, "test.yaml");
+input::Case parse(const std::string& sections) {
+  return input::parse_case(std::string(kMaterials) + "sections:\n" + sections, "test.yaml");
 }
 
-const io::MaterialInput& input(const io::Case& c, const std::string& name) {
+const input::MaterialInput& input(const input::Case& c, const std::string& name) {
   for (const auto& m : c.material_inputs) {
     if (m.name == name) return m;
   }
   throw std::runtime_error("no material " + name);
 }
 
-double constant(const io::MaterialInput& m, const std::string& key) {
+double constant(const input::MaterialInput& m, const std::string& key) {
   for (const auto& [k, v] : m.constants) {
     if (k == key) return v;
   }
@@ -36,7 +36,7 @@ double constant(const io::MaterialInput& m, const std::string& key) {
 }
 
 TEST(CaseFile, HeaderAndMaterials) {
-  const io::Case c = parse("  bar: {type: rectangle, width: 1, height: 2, material: alu}\n");
+  const input::Case c = parse("  bar: {type: rectangle, width: 1, height: 2, material: alu}\n");
   EXPECT_EQ(c.version, 1);
   EXPECT_EQ(c.units, "US");
   EXPECT_EQ(c.file, "test.yaml");
@@ -50,8 +50,8 @@ TEST(CaseFile, HeaderAndMaterials) {
 }
 
 TEST(CaseFile, OrthotropicDefaultsAreTransverselyIsotropic) {
-  const io::Case c = parse("  bar: {type: rectangle, width: 1, height: 2, material: as4}\n");
-  const io::MaterialInput& m = input(c, "as4");
+  const input::Case c = parse("  bar: {type: rectangle, width: 1, height: 2, material: as4}\n");
+  const input::MaterialInput& m = input(c, "as4");
   EXPECT_DOUBLE_EQ(constant(m, "E3"), 1.42e6);
   EXPECT_DOUBLE_EQ(constant(m, "G13"), 0.87e6);
   EXPECT_DOUBLE_EQ(constant(m, "nu13"), 0.30);
@@ -65,10 +65,10 @@ TEST(CaseFile, OrthotropicDefaultsAreTransverselyIsotropic) {
 TEST(CaseFile, OrthotropicDerivesG23OrNu23) {
   const std::string head = "rota: 1\nunits: SI\nmaterials:\n";
   const std::string tail = "sections:\n  r: {type: rectangle, width: 1, height: 1, material: a}\n";
-  io::Case c = io::parse_case(head + "  a: {E1: 100, E2: 10, G12: 5, nu12: 0.3, nu23: 0.25}\n" + tail, "t");
+  input::Case c = input::parse_case(head + "  a: {E1: 100, E2: 10, G12: 5, nu12: 0.3, nu23: 0.25}\n" + tail, "t");
   EXPECT_DOUBLE_EQ(constant(input(c, "a"), "G23"), 10.0 / (2 * 1.25));
   EXPECT_DOUBLE_EQ(constant(input(c, "a"), "rho"), 0.0);  // documented default
-  c = io::parse_case(head + "  a: {E1: 100, E2: 10, G12: 5, nu12: 0.3, G23: 4, E3: 12, G13: 6, nu13: 0.2}\n" + tail, "t");
+  c = input::parse_case(head + "  a: {E1: 100, E2: 10, G12: 5, nu12: 0.3, G23: 4, E3: 12, G13: 6, nu13: 0.2}\n" + tail, "t");
   EXPECT_DOUBLE_EQ(constant(input(c, "a"), "nu23"), 10.0 / 8.0 - 1.0);
   EXPECT_DOUBLE_EQ(constant(input(c, "a"), "E3"), 12.0);
   EXPECT_DOUBLE_EQ(constant(input(c, "a"), "G13"), 6.0);
@@ -76,7 +76,7 @@ TEST(CaseFile, OrthotropicDerivesG23OrNu23) {
 }
 
 TEST(CaseFile, IsotropicFromEAndG) {
-  const io::Case c = io::parse_case(
+  const input::Case c = input::parse_case(
       "rota: 1\nunits: SI\nmaterials:\n  s: {E: 210e9, G: 80e9}\n"
       "sections:\n  r: {type: rectangle, width: 1, height: 1, material: s}\n", "t");
   EXPECT_NEAR(constant(input(c, "s"), "nu"), 210.0 / 160.0 - 1.0, 1e-15);
@@ -84,7 +84,7 @@ TEST(CaseFile, IsotropicFromEAndG) {
 }
 
 TEST(CaseFile, BoxWithAllWallsExpandsRepeat) {
-  const io::Case c = parse(R"(  cus15:
+  const input::Case c = parse(R"(  cus15:
     type: box
     width: 0.953
     height: 0.530
@@ -116,7 +116,7 @@ TEST(CaseFile, BoxWithAllWallsExpandsRepeat) {
 }
 
 TEST(CaseFile, BoxWithSeparateWallsAndWebs) {
-  const io::Case c = parse(R"(  spar:
+  const input::Case c = parse(R"(  spar:
     type: box
     width: 1.0
     height: 0.4
@@ -148,7 +148,7 @@ TEST(CaseFile, BoxWithSeparateWallsAndWebs) {
 }
 
 TEST(CaseFile, RectangleTubeContourMesh) {
-  const io::Case c = parse(R"(  bar: {type: rectangle, width: 0.1, height: 0.2, material: as4, angle: 30, mesh: {divisions: 12}}
+  const input::Case c = parse(R"(  bar: {type: rectangle, width: 0.1, height: 0.2, material: as4, angle: 30, mesh: {divisions: 12}}
   pipe: {type: tube, outer_radius: 0.3, plies: [{material: alu, thickness: 0.02}]}
   half:
     type: contour
@@ -192,7 +192,7 @@ TEST(CaseFile, RectangleTubeContourMesh) {
 }
 
 TEST(CaseFile, ContourOpenByDefault) {
-  const io::Case c = parse(
+  const input::Case c = parse(
       "  c: {type: contour, segments: [{line: {from: [0, 0], to: [1, 0]}, plies: [{material: alu, thickness: 0.1}]}]}\n");
   EXPECT_FALSE(std::get<ContourSpec>(c.sections[0].geometry).closed);
   const auto* s = c.find_section("c");
@@ -213,9 +213,9 @@ TEST(CaseFile, ErrorsCarryLocationAndPath) {
 }
 
 TEST(CaseFile, ResolvedCaseFillsDefaults) {
-  const io::Case c = parse(
+  const input::Case c = parse(
       "  b: {type: box, width: 1, height: 1, walls: {all: [{material: as4, thickness: 0.01, repeat: 2}]}}\n");
-  const io::Json j = io::resolved_case_json(c);
+  const input::Json j = input::resolved_case_json(c);
   EXPECT_EQ(j["rota"], 1);
   EXPECT_DOUBLE_EQ(j["materials"]["as4"]["E3"].get<double>(), 1.42e6);
   const auto& b = j["sections"]["b"];
@@ -227,12 +227,12 @@ TEST(CaseFile, ResolvedCaseFillsDefaults) {
 }
 
 TEST(Schema, MarkdownListsEveryKind) {
-  const std::string md = io::schema_markdown();
-  for (const auto& s : io::schemas()) {
+  const std::string md = input::schema_markdown();
+  for (const auto& s : input::schemas()) {
     EXPECT_NE(md.find("## " + s.kind), std::string::npos) << s.kind;
     for (const auto& f : s.fields) EXPECT_NE(md.find("`" + f.key + "`"), std::string::npos) << f.key;
   }
-  EXPECT_THROW(io::schema("no such kind"), std::logic_error);
+  EXPECT_THROW(input::schema("no such kind"), std::logic_error);
 }
 
 }  // namespace

@@ -1,18 +1,18 @@
 // The nonsymmetric eigensolver called from several threads at once (hover sweeps solve their
 // points' eigenproblems in parallel) must give the serial results bit for bit. With Debian's serial
 // OpenBLAS it did not without a lock (this test caught it on a fresh Debian 12 machine); with the
-// threaded OpenBLAS at one thread a call (core/blas_threads.hpp) it does, lock-free.
+// threaded OpenBLAS at one thread a call (numerics/blas_threads.hpp) it does, lock-free.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <thread>
 #include <vector>
 
-#include "rota/core/dense_eigen.hpp"
+#include "rota/numerics/dense_eigen.hpp"
 
 namespace {
 
-bool same(const rota::NonsymmetricEigen& a, const rota::NonsymmetricEigen& b) {
+bool same(const rota::numerics::NonsymmetricEigen& a, const rota::numerics::NonsymmetricEigen& b) {
   return a.values.size() == b.values.size() && a.vectors.size() == b.vectors.size() &&
          (a.values.array() == b.values.array()).all() && (a.vectors.array() == b.vectors.array()).all();
 }
@@ -28,8 +28,8 @@ TEST(DenseEigenThreads, ConcurrentSolvesGiveTheSerialResult) {
     for (int i = 0; i < n * n; ++i) a.data()[i] = d(gen);
     A.push_back(a);
   }
-  std::vector<rota::NonsymmetricEigen> ref;
-  for (const auto& a : A) ref.push_back(rota::nonsymmetric_eigen(a));
+  std::vector<rota::numerics::NonsymmetricEigen> ref;
+  for (const auto& a : A) ref.push_back(rota::numerics::nonsymmetric_eigen(a));
   constexpr int kThreads = 3, kRuns = 6;
   std::vector<int> wrong(kThreads, 0);
   std::vector<std::thread> pool;
@@ -37,7 +37,7 @@ TEST(DenseEigenThreads, ConcurrentSolvesGiveTheSerialResult) {
     pool.emplace_back([&, t] {
       for (int r = 0; r < kRuns; ++r) {
         const int k = (t + r) % int(A.size());
-        if (!same(rota::nonsymmetric_eigen(A[k]), ref[k])) ++wrong[t];
+        if (!same(rota::numerics::nonsymmetric_eigen(A[k]), ref[k])) ++wrong[t];
       }
     });
   for (auto& p : pool) p.join();

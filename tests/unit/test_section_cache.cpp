@@ -1,4 +1,4 @@
-// The section cache (io/section_cache.hpp) and the tuned-blade cache (io/blade_case.hpp): a case
+// The section cache (input/section_cache.hpp) and the tuned-blade cache (input/blade_case.hpp): a case
 // read again with its sections unchanged finds their beam properties without analysing them, bit
 // for bit the same; a changed ply angle is analysed again and differs. The same for a uniform
 // blade's tuning.
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/section_cache.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/input/section_cache.hpp"
 
 using namespace rota;
 
@@ -24,21 +24,21 @@ std::string two_cell_text() {
 }
 
 beam::StructuralCase resolved(const std::string& text) {
-  const io::Case c = io::parse_case(text, "two_cell.yaml");
-  return io::structural_case(c, io::required_blade(c));
+  const input::Case c = input::parse_case(text, "two_cell.yaml");
+  return input::structural_case(c, input::required_blade(c));
 }
 
 }  // namespace
 
 TEST(SectionCache, AnUnchangedSectionIsAnalysedOnce) {
-  io::clear_section_cache();
+  input::clear_section_cache();
   const std::string text = two_cell_text();
   const beam::StructuralCase a = resolved(text);
-  const io::SectionCacheStats first = io::section_cache_stats();
+  const input::SectionCacheStats first = input::section_cache_stats();
   EXPECT_EQ(first.misses, 1);  // one named section, at every station
   // a number that feeds no section: the tip sweep
-  const beam::StructuralCase b = resolved(io::with_parameter(text, "two_cell.yaml", "blade.tip.sweep_deg", 15.0));
-  const io::SectionCacheStats second = io::section_cache_stats();
+  const beam::StructuralCase b = resolved(input::with_parameter(text, "two_cell.yaml", "blade.tip.sweep_deg", 15.0));
+  const input::SectionCacheStats second = input::section_cache_stats();
   EXPECT_EQ(second.misses, 1);
   EXPECT_EQ(second.hits, first.hits + 1);
   ASSERT_EQ(a.blade.stations.size(), b.blade.stations.size());
@@ -49,12 +49,12 @@ TEST(SectionCache, AnUnchangedSectionIsAnalysedOnce) {
 }
 
 TEST(SectionCache, AChangedPlyAngleIsAnalysedAgain) {
-  io::clear_section_cache();
+  input::clear_section_cache();
   const std::string text = two_cell_text();
   const beam::StructuralCase a = resolved(text);
   const std::string path = "sections.spar.walls.top.*.angle,-sections.spar.walls.bottom.*.angle";
-  const beam::StructuralCase b = resolved(io::with_parameter(text, "two_cell.yaml", path, 15.0));
-  EXPECT_EQ(io::section_cache_stats().misses, 2);
+  const beam::StructuralCase b = resolved(input::with_parameter(text, "two_cell.yaml", path, 15.0));
+  EXPECT_EQ(input::section_cache_stats().misses, 2);
   // a 15 deg angle changes the 6x6 by percents (its bending-torsion coupling, its bending stiffness)
   const beam::Matrix6& ka = a.blade.stations[0].section.stiffness;
   const beam::Matrix6& kb = b.blade.stations[0].section.stiffness;
@@ -65,23 +65,23 @@ TEST(SectionCache, AChangedPlyAngleIsAnalysedAgain) {
 // collectives of a sweep, bit for bit the same blade; a changed target frequency or rotor speed
 // tunes it again, to a different blade.
 TEST(TunedBladeCache, AUniformBladeIsTunedOnceWhileItsInputsDoNotChange) {
-  io::clear_tuned_blade_cache();
+  input::clear_tuned_blade_cache();
   std::ifstream in(std::string(ROTA_EXAMPLES) + "/hover_isotropic_stiff_inplane.yaml", std::ios::binary);
   std::ostringstream t;
   t << in.rdbuf();
   const std::string text = t.str(), file = "uniform.yaml";
   auto tuned = [&](const std::string& path, double value) {
-    const io::Case c = io::parse_case(io::with_parameter(text, file, path, value), file);
-    return io::structural_case(c, io::required_blade(c));
+    const input::Case c = input::parse_case(input::with_parameter(text, file, path, value), file);
+    return input::structural_case(c, input::required_blade(c));
   };
   const beam::StructuralCase a = tuned("hover.collective_deg", 4.0);
   const beam::StructuralCase b = tuned("hover.collective_deg", 9.0);
-  EXPECT_EQ(io::tuned_blade_cache_stats().misses, 1);
-  EXPECT_EQ(io::tuned_blade_cache_stats().hits, 1);
+  EXPECT_EQ(input::tuned_blade_cache_stats().misses, 1);
+  EXPECT_EQ(input::tuned_blade_cache_stats().hits, 1);
   EXPECT_EQ(a.blade.stations[0].section.stiffness, b.blade.stations[0].section.stiffness);
   const beam::StructuralCase c = tuned("blade.uniform.lag_per_rev", 1.4);
   const beam::StructuralCase d = tuned("rotor.rpm", 350.0);
-  EXPECT_EQ(io::tuned_blade_cache_stats().misses, 3);
+  EXPECT_EQ(input::tuned_blade_cache_stats().misses, 3);
   const beam::Matrix6& ka = a.blade.stations[0].section.stiffness;
   EXPECT_GT((ka - c.blade.stations[0].section.stiffness).norm(), 1e-3 * ka.norm());
   EXPECT_GT((ka - d.blade.stations[0].section.stiffness).norm(), 1e-3 * ka.norm());

@@ -6,14 +6,14 @@
 #include <thread>
 #include <vector>
 
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
 
 using namespace rota::section;
 
 TEST(SectionThreads, ConcurrentAnalysesGiveTheSerialResult) {
-  const rota::io::Case c = rota::io::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
+  const rota::input::Case c = rota::input::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
   const SectionMesh mesh = build_section_mesh(c.sections.at(0), c.materials);
   const Matrix6 ref = analyze_section(mesh).stiffness;
   constexpr int kThreads = 3, kRuns = 6;

@@ -1,10 +1,10 @@
 // Re-expressing section results about another reference point and axes: the transformations of
-// section_properties.hpp and io::matrices_about, checked by the properties that define the centres.
+// section_properties.hpp and input::matrices_about, checked by the properties that define the centres.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rota/io/reference.hpp"
+#include "rota/input/reference.hpp"
 #include "rota/section/section_properties.hpp"
 #include "../test_support.hpp"
 
@@ -33,7 +33,7 @@ struct TwoMaterialSquare : ::testing::Test {
 };
 section::SectionResult* TwoMaterialSquare::result = nullptr;
 
-io::ResolvedReference about(const std::string& name, const Eigen::Vector2d& point, double axes_deg) {
+input::ResolvedReference about(const std::string& name, const Eigen::Vector2d& point, double axes_deg) {
   return {name, point, axes_deg};
 }
 
@@ -70,26 +70,26 @@ TEST_F(TwoMaterialSquare, AboutTheTensionCentreExtensionDoesNotCoupleToBending) 
 }
 
 TEST_F(TwoMaterialSquare, AboutTheShearCentreTheShearCentreIsAtTheOrigin) {
-  const io::MatricesAbout m = io::matrices_about(r(), about("shear_center", r().shear_center, 0.0));
+  const input::MatricesAbout m = input::matrices_about(r(), about("shear_center", r().shear_center, 0.0));
   EXPECT_LE(section::shear_center(m.compliance).norm(), 1e-10 * kSide);
   // The reported compliance is the inverse of the reported stiffness.
   EXPECT_LE((m.compliance * m.stiffness - Matrix6::Identity()).norm(), 1e-9);
 }
 
 TEST_F(TwoMaterialSquare, PrincipalAxesAtTheTensionCentreUncoupleBending) {
-  const io::Reference requested{"tension_center", {}, "principal", 0.0};
-  const io::ResolvedReference ref = io::resolve(requested, r());
+  const input::Reference requested{"tension_center", {}, "principal", 0.0};
+  const input::ResolvedReference ref = input::resolve(requested, r());
   EXPECT_EQ(ref.point, r().tension_center);
   EXPECT_EQ(ref.axes_deg, r().principal_axis_deg);
-  const Matrix4 K4 = io::matrices_about(r(), ref).stiffness_4x4;
+  const Matrix4 K4 = input::matrices_about(r(), ref).stiffness_4x4;
   EXPECT_LE(std::abs(K4(2, 3)), 1e-10 * std::sqrt(K4(2, 2) * K4(3, 3)));
   // In the section axes they are coupled.
-  const Matrix4 K4s = io::matrices_about(r(), about("tension_center", r().tension_center, 0.0)).stiffness_4x4;
+  const Matrix4 K4s = input::matrices_about(r(), about("tension_center", r().tension_center, 0.0)).stiffness_4x4;
   EXPECT_GT(std::abs(K4s(2, 3)), 1e-3 * std::sqrt(K4s(2, 2) * K4s(3, 3)));
 }
 
 TEST_F(TwoMaterialSquare, AboutTheMassCentreTheFirstMomentsVanish) {
-  const Matrix6 M = io::matrices_about(r(), about("mass_center", r().mass_center, 0.0)).mass_matrix;
+  const Matrix6 M = input::matrices_about(r(), about("mass_center", r().mass_center, 0.0)).mass_matrix;
   const double m = r().mass_per_length;
   // The first moments m x2, m x3 sit where translations meet rotations.
   const std::pair<int, int> first_moments[] = {{0, 4}, {0, 5}, {1, 3}, {2, 3}};
@@ -114,7 +114,7 @@ TEST_F(TwoMaterialSquare, StrainEnergyIsInvariant) {
 }
 
 TEST_F(TwoMaterialSquare, TheOriginInSectionAxesChangesNothing) {
-  const io::MatricesAbout m = io::matrices_about(r(), io::resolve(io::Reference{}, r()));
+  const input::MatricesAbout m = input::matrices_about(r(), input::resolve(input::Reference{}, r()));
   EXPECT_EQ(m.reference.name, "origin");
   EXPECT_EQ(m.stiffness, r().stiffness);
   EXPECT_EQ(m.compliance, r().compliance);
@@ -123,22 +123,22 @@ TEST_F(TwoMaterialSquare, TheOriginInSectionAxesChangesNothing) {
 }
 
 TEST(ReferenceOptions, CommandLineForms) {
-  io::Reference ref;
-  io::set_point(ref, "shear_center");
+  input::Reference ref;
+  input::set_point(ref, "shear_center");
   EXPECT_EQ(ref.point, "shear_center");
-  io::set_point(ref, "-0.5,2e-3");
+  input::set_point(ref, "-0.5,2e-3");
   EXPECT_EQ(ref.point, "given");
   EXPECT_EQ(ref.at, Eigen::Vector2d(-0.5, 2e-3));
-  io::set_axes(ref, "principal");
+  input::set_axes(ref, "principal");
   EXPECT_EQ(ref.axes, "principal");
-  io::set_axes(ref, "-15.5");
+  input::set_axes(ref, "-15.5");
   EXPECT_EQ(ref.axes, "angle");
   EXPECT_EQ(ref.angle_deg, -15.5);
   for (const char* bad : {"foo", "1", "1,", "1,2,3", ",2", "1,x", "nan,0", "Origin"}) {
-    EXPECT_THROW(io::set_point(ref, bad), std::invalid_argument) << bad;
+    EXPECT_THROW(input::set_point(ref, bad), std::invalid_argument) << bad;
   }
   for (const char* bad : {"", "deg", "30deg", "inf", "1e999"}) {
-    EXPECT_THROW(io::set_axes(ref, bad), std::invalid_argument) << bad;
+    EXPECT_THROW(input::set_axes(ref, bad), std::invalid_argument) << bad;
   }
 }
 

@@ -1,4 +1,4 @@
-// Parameter sweeps (analysis/sweep.hpp): branches followed through a crossing and a veering by
+// Parameter sweeps (study/sweep.hpp): branches followed through a crossing and a veering by
 // eigenvector correlation, the fallback to frequency order when the vectors change length,
 // failed points skipped; run_sweep giving the same numbers on one and two threads on a real
 // blade, recording failures without stopping.
@@ -8,19 +8,19 @@
 #include <complex>
 #include <stdexcept>
 
-#include "rota/analysis/continuation_schedule.hpp"
-#include "rota/analysis/mode_tracking.hpp"
-#include "rota/analysis/sweep.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/core/error.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/numerics/continuation_schedule.hpp"
+#include "rota/numerics/mode_tracking.hpp"
+#include "rota/study/sweep.hpp"
 
 namespace {
 
 using namespace rota;
-using analysis::SweepEigen;
-using analysis::SweepPoint;
+using study::SweepEigen;
+using study::SweepPoint;
 using cd = std::complex<double>;
 
 SweepEigen eigen(const std::string& label, double imag, Eigen::VectorXcd v) {
@@ -56,13 +56,13 @@ TEST(SweepTracking, ComplexMacIgnoresScaleAndPhase) {
   Eigen::VectorXcd a(2), b(2);
   a << cd(1, 2), cd(0, -1);
   b = cd(-3, 0.5) * a;
-  EXPECT_NEAR(analysis::complex_mac(a, b), 1.0, 1e-15);
+  EXPECT_NEAR(numerics::complex_mac(a, b), 1.0, 1e-15);
   Eigen::VectorXcd c(2), d(2);
   c << 1, cd(2, 1);  // a^H c = (1 - 2i) + i (2 + i) = 0
   d << 1, 0;         // |a^H d|^2 = |1 - 2i|^2 = 5, |a|^2 = 6
-  EXPECT_NEAR(analysis::complex_mac(a, c), 0.0, 1e-15);
-  EXPECT_NEAR(analysis::complex_mac(a, d), 5.0 / 6.0, 1e-15);
-  EXPECT_EQ(analysis::complex_mac(a, Eigen::VectorXcd::Zero(2)), 0.0);
+  EXPECT_NEAR(numerics::complex_mac(a, c), 0.0, 1e-15);
+  EXPECT_NEAR(numerics::complex_mac(a, d), 5.0 / 6.0, 1e-15);
+  EXPECT_EQ(numerics::complex_mac(a, Eigen::VectorXcd::Zero(2)), 0.0);
 }
 
 TEST(SweepTracking, AssignmentIsGreedyByBestCorrelation) {
@@ -70,14 +70,14 @@ TEST(SweepTracking, AssignmentIsGreedyByBestCorrelation) {
   c << 0.9, 0.95, 0.1,  //
       0.2, 0.97, 0.3;
   // 0.97 pairs row 1 with column 1 first; row 0 then takes its best among the rest, column 0
-  EXPECT_EQ(analysis::assign_by_correlation(c), (std::vector<int>{0, 1}));
+  EXPECT_EQ(numerics::assign_by_correlation(c), (std::vector<int>{0, 1}));
   c(1, 1) = std::nan("");
-  EXPECT_EQ(analysis::assign_by_correlation(c), (std::vector<int>{1, 2}));
+  EXPECT_EQ(numerics::assign_by_correlation(c), (std::vector<int>{1, 2}));
 }
 
 TEST(SweepTracking, CrossingBranchesKeepTheirIdentity) {
   const std::vector<SweepPoint> points = crossing();
-  const auto branches = analysis::track_modes(points);
+  const auto branches = study::track_modes(points);
   ASSERT_EQ(branches.size(), 2u);
   EXPECT_EQ(branches[0].label, "1F");
   EXPECT_EQ(branches[1].label, "1L");
@@ -111,7 +111,7 @@ TEST(SweepTracking, VeeringBranchesFollowTheShapes) {
     for (int m = 0; m < 2; ++m) p.eigen.push_back(eigen(m == 0 ? "low" : "high", es.eigenvalues()(m), es.eigenvectors().col(m).cast<cd>()));
     points.push_back(p);
   }
-  const auto branches = analysis::track_modes(points);
+  const auto branches = study::track_modes(points);
   ASSERT_EQ(branches.size(), 2u);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double x = points[k].value, r = std::hypot(x, c);
@@ -120,14 +120,14 @@ TEST(SweepTracking, VeeringBranchesFollowTheShapes) {
     EXPECT_GT(branches[0].mac[k], 0.9) << "x = " << x;  // the shape turns by at most 0.25 rad a step
   }
   // the lower branch's shape did turn over: its ends are nearly orthogonal
-  EXPECT_LT(analysis::complex_mac(points.front().eigen[0].vector, points.back().eigen[0].vector), 0.01);
+  EXPECT_LT(numerics::complex_mac(points.front().eigen[0].vector, points.back().eigen[0].vector), 0.01);
 }
 
 TEST(SweepTracking, FailedPointsAreSkipped) {
   std::vector<SweepPoint> points = crossing();
   points[0] = SweepPoint{0.0, false, "did not converge", {}, {}};
   points[4] = SweepPoint{2.0, false, "did not converge", {}, {}};  // at the crossing itself
-  const auto branches = analysis::track_modes(points);
+  const auto branches = study::track_modes(points);
   ASSERT_EQ(branches.size(), 2u);
   EXPECT_EQ(branches[0].label, "1F");  // named at the first converged point, x = 0.5
   EXPECT_TRUE(std::isnan(branches[0].imag_per_rev[0]));
@@ -151,7 +151,7 @@ TEST(SweepTracking, VectorsOfChangingLengthFallBackToOrder) {
     p.eigen = {eigen("2F", 3.0 + 0.1 * n, Eigen::VectorXcd::Ones(n)), eigen("1F", 1.0 + 0.1 * n, Eigen::VectorXcd::Ones(n))};
     points.push_back(p);
   }
-  const auto branches = analysis::track_modes(points);
+  const auto branches = study::track_modes(points);
   ASSERT_EQ(branches.size(), 2u);
   EXPECT_EQ(branches[0].label, "2F");
   for (std::size_t k = 0; k < 3; ++k) {
@@ -164,7 +164,7 @@ TEST(SweepTracking, VectorsOfChangingLengthFallBackToOrder) {
 TEST(SweepTracking, RepeatedLabelsAreMadeUnique) {
   SweepPoint p{0.0, true, "", {}, {eigen("1F", 1, Eigen::VectorXcd::Ones(2)), eigen("1F", 2, Eigen::VectorXcd::Ones(2)),
                                    eigen("", 3, Eigen::VectorXcd::Ones(2))}};
-  const auto branches = analysis::track_modes({p});
+  const auto branches = study::track_modes({p});
   ASSERT_EQ(branches.size(), 3u);
   EXPECT_EQ(branches[0].label, "1F");
   EXPECT_EQ(branches[1].label, "1F_2");
@@ -181,7 +181,7 @@ TEST(RunSweep, RecordsFailedPointsAndGoesOn) {
     return p;
   };
   std::vector<int> done;
-  const auto points = analysis::run_sweep(values, point, 2, [&](int d, int total) {
+  const auto points = study::run_sweep(values, point, 2, [&](int d, int total) {
     EXPECT_EQ(total, 6);
     done.push_back(d);
   });
@@ -192,12 +192,12 @@ TEST(RunSweep, RecordsFailedPointsAndGoesOn) {
     const bool fails = values[k] == 2 || values[k] == 5;
     EXPECT_EQ(points[k].ok, !fails);
     if (!fails) {
-      EXPECT_EQ(analysis::scalar(points[k], "square"), values[k] * values[k]);
+      EXPECT_EQ(study::scalar(points[k], "square"), values[k] * values[k]);
     }
   }
   EXPECT_EQ(points[1].error, "Newton did not converge at 2");
   EXPECT_EQ(points[4].error, "case.yaml:3:4: rotor.rpm: must be >= 0");
-  EXPECT_EQ(analysis::scalar_names(points), std::vector<std::string>{"square"});
+  EXPECT_EQ(study::scalar_names(points), std::vector<std::string>{"square"});
 }
 
 TEST(RunSweep, OtherExceptionsStopTheSweep) {
@@ -205,8 +205,8 @@ TEST(RunSweep, OtherExceptionsStopTheSweep) {
     if (v == 3) throw std::logic_error("a bug");
     return {};
   };
-  EXPECT_THROW(analysis::run_sweep({1, 2, 3, 4, 5}, point, 2), std::logic_error);
-  EXPECT_THROW(analysis::run_sweep({1, 2, 3, 4, 5}, point, 1), std::logic_error);
+  EXPECT_THROW(study::run_sweep({1, 2, 3, 4, 5}, point, 2), std::logic_error);
+  EXPECT_THROW(study::run_sweep({1, 2, 3, 4, 5}, point, 1), std::logic_error);
 }
 
 // A small blade with engineering properties (no section analysis), swept over the rotor speed.
@@ -223,19 +223,19 @@ modes: {count: 4}
 )";
 
 SweepPoint blade_modes(double rpm) {
-  const io::Case c = io::parse_case(io::with_parameter(kBlade, "blade.yaml", "rotor.rpm", rpm), "blade.yaml");
-  const beam::BladeModel model(io::structural_case(c));
-  const analysis::ModesResult r = analysis::solve_modes(model, io::required_blade(c).modes);
+  const input::Case c = input::parse_case(input::with_parameter(kBlade, "blade.yaml", "rotor.rpm", rpm), "blade.yaml");
+  const beam::BladeModel model(input::structural_case(c));
+  const structure::ModesResult r = structure::solve_modes(model, input::required_blade(c).modes);
   SweepPoint p;
   p.scalars = {{"tip_u1", r.equilibrium.tip.u1}, {"tip_u3", r.equilibrium.tip.u3}};
-  for (const analysis::Mode& m : r.modes) p.eigen.push_back({m.label, 0, m.frequency_hz, 0, m.shape.cast<cd>()});
+  for (const structure::Mode& m : r.modes) p.eigen.push_back({m.label, 0, m.frequency_hz, 0, m.shape.cast<cd>()});
   return p;
 }
 
 TEST(RunSweep, SameNumbersOnOneAndTwoThreads) {
   const std::vector<double> rpm = {0, 150, -10, 300, 450};  // -10: an invalid case, recorded
-  const auto one = analysis::run_sweep(rpm, blade_modes, 1);
-  const auto two = analysis::run_sweep(rpm, blade_modes, 2);
+  const auto one = study::run_sweep(rpm, blade_modes, 1);
+  const auto two = study::run_sweep(rpm, blade_modes, 2);
   ASSERT_EQ(one.size(), 5u);
   ASSERT_EQ(two.size(), 5u);
   EXPECT_FALSE(one[2].ok);
@@ -253,7 +253,7 @@ TEST(RunSweep, SameNumbersOnOneAndTwoThreads) {
   }
   EXPECT_GT(one[4].scalars[0].second, one[1].scalars[0].second);  // more stretch at a higher speed
   // the branches through the failed point: the first flap frequency stiffens with the speed
-  const auto branches = analysis::track_modes(two);
+  const auto branches = study::track_modes(two);
   const auto flap = std::find_if(branches.begin(), branches.end(), [](const auto& b) { return b.label == "1F"; });
   ASSERT_NE(flap, branches.end());
   EXPECT_LT(flap->imag_per_rev[0], flap->imag_per_rev[1]);
@@ -286,7 +286,7 @@ std::vector<SweepPoint> relabelled() {
 
 TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
   const std::vector<SweepPoint> p = relabelled();
-  const auto by_label = analysis::track_modes(p, true);
+  const auto by_label = study::track_modes(p, true);
   ASSERT_EQ(by_label.size(), 3u);
   EXPECT_DOUBLE_EQ(by_label[0].imag_per_rev[1], 0.6);  // 1L: its label, though its shape is 1F's
   EXPECT_DOUBLE_EQ(by_label[0].mac[1], 0.0);
@@ -295,7 +295,7 @@ TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
   EXPECT_DOUBLE_EQ(by_label[2].imag_per_rev[1], 2.8);
   // by correlation alone, the shapes decide, and each branch records the label of the mode it
   // follows: the branch named 1L ends on the eigenvalue labelled 1F (the modes exchanged character)
-  const auto by_shape = analysis::track_modes(p, false);
+  const auto by_shape = study::track_modes(p, false);
   EXPECT_DOUBLE_EQ(by_shape[0].imag_per_rev[1], 1.1);
   EXPECT_DOUBLE_EQ(by_shape[1].imag_per_rev[1], 0.6);
   EXPECT_EQ(by_shape[0].label, "1L");
@@ -308,7 +308,7 @@ TEST(SweepTracking, FollowingLabelsKeepsNamedModesAndFallsBackToCorrelation) {
 // its segment's low end upwards, or its high end downwards); two workers share a segment.
 TEST(SweepContinuation, ScheduleGivesEachWorkerAChainOfNeighbours) {
   for (int workers : {1, 2, 3, 4}) {
-    analysis::ContinuationSchedule schedule(11, workers);
+    numerics::ContinuationSchedule schedule(11, workers);
     std::vector<int> count(11, 0);
     std::vector<std::vector<int>> chain(static_cast<std::size_t>(workers));
     for (bool any = true; any;) {  // the workers in turn, as threads might interleave
@@ -341,9 +341,9 @@ TEST(SweepContinuation, PointsReceiveTheirPredecessorsStateWithinEachRun) {
   std::vector<double> values;
   for (int k = 0; k < 10; ++k) values.push_back(k);
   for (int threads : {1, 2, 3}) {
-    const auto points = analysis::run_sweep_continued(
+    const auto points = study::run_sweep_continued(
         values,
-        [](double v, analysis::SweepState& state) {
+        [](double v, study::SweepState& state) {
           const double* before = std::any_cast<double>(&state);
           SweepPoint p;
           p.scalars = {{"previous", before ? *before : -1.0}};
@@ -357,7 +357,7 @@ TEST(SweepContinuation, PointsReceiveTheirPredecessorsStateWithinEachRun) {
     int fresh = 0;
     for (int k = 0; k < 10; ++k) {
       if (k == 6) continue;
-      const double previous = analysis::scalar(points[std::size_t(k)], "previous");
+      const double previous = study::scalar(points[std::size_t(k)], "previous");
       if (threads == 1) {
         EXPECT_EQ(previous, k == 0 || k == 7 ? -1.0 : k - 1.0) << "point " << k;  // 7 follows the failure
       } else if (previous < 0) {

@@ -23,9 +23,9 @@
 
 #include "../beam_support.hpp"
 #include "../test_support.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/section_link.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 using namespace rota;
 using namespace rota::section;
@@ -57,7 +57,7 @@ const std::vector<Specimen>& specimens() {
 }
 
 SectionResult box_section(const Specimen& sp) {
-  const io::Case c = io::load_case(std::string(ROTA_EXAMPLES) + (sp.cas ? "/chandra_cas15.yaml" : "/chandra_cus15.yaml"));
+  const input::Case c = input::load_case(std::string(ROTA_EXAMPLES) + (sp.cas ? "/chandra_cas15.yaml" : "/chandra_cus15.yaml"));
   SectionSpec spec = c.sections.at(0);
   auto& box = std::get<BoxSpec>(spec.geometry);
   box.height = kSpecimenDepth;
@@ -83,7 +83,7 @@ Response model_response(const beam::BeamSection& s, const Eigen::Vector3d& F, co
   c.blade.options.restrained_root_warping = restrained_root_warping;
   c.loads.tip_force = F;
   c.loads.tip_moment = Q;
-  const auto st = analysis::solve_static(beam::BladeModel(c));
+  const auto st = structure::solve_static(beam::BladeModel(c));
   const auto &a = test::node_at(st.stations, 15.0), &b = test::node_at(st.stations, 25.0);
   return {a.twist, b.twist, st.tip.twist, a.slope_flap, b.slope_flap, st.tip.slope_flap, st.tip.slope_lag};
 }

@@ -5,21 +5,21 @@
 #include <gtest/gtest.h>
 
 #include "../test_support.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
 
 using namespace rota;
 using namespace rota::section;
 
 namespace {
 SectionResult analyze_example(const std::string& file, int order = 2) {
-  const io::Case c = io::load_case(std::string(ROTA_EXAMPLES) + "/" + file);
+  const input::Case c = input::load_case(std::string(ROTA_EXAMPLES) + "/" + file);
   SectionSpec spec = c.sections.at(0);
   spec.mesh.order = order;
   return analyze_section(build_section_mesh(spec, c.materials));
 }
 
 SectionResult analyze_cus(double angle_sign) {
-  io::Case c = io::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
+  input::Case c = input::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
   SectionSpec spec = c.sections.at(0);
   auto& box = std::get<BoxSpec>(spec.geometry);
   for (Layup* wall : {&box.top, &box.bottom, &box.left, &box.right})

@@ -2,7 +2,7 @@
 // Chapter IX, cases H1 and H2): the single-cell and two-cell blades of
 // examples/composite_blade_{single_cell,two_cell}.yaml, built as apps/rota_study builds them
 // (analysis::composite_study), with the ply angles of one wall family varied (layup convention:
-// analysis::with_wall_angles, docs/studies.md).
+// study::with_wall_angles, docs/studies.md).
 //
 // Numbers of the model (rota_study, examples/studies/*.csv), ranges over Lambda = -90..90 deg:
 //                       1F over Lh / Lv      1T over Lh / Lv     1L over Lh / Lv   (per rev)
@@ -20,52 +20,52 @@
 #include <cmath>
 #include <map>
 
-#include "rota/analysis/composite_study.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/study/composite_study.hpp"
 
 using namespace rota;
 
 namespace {
 
 struct Blade {
-  io::Case file;
+  input::Case file;
   section::SectionSpec spec;
-  analysis::BladeLayout layout;
+  study::BladeLayout layout;
   beam::BeamSection baseline;
 };
 
 Blade load(const std::string& name) {
-  Blade b{io::load_case(std::string(ROTA_EXAMPLES) + "/" + name), {}, {}, {}};
+  Blade b{input::load_case(std::string(ROTA_EXAMPLES) + "/" + name), {}, {}, {}};
   b.spec = b.file.sections.at(0);
-  b.layout = analysis::blade_layout(io::structural_case(b.file));
-  b.baseline = analysis::analyse_section(b.spec, b.file.materials);
+  b.layout = study::blade_layout(input::structural_case(b.file));
+  b.baseline = study::analyse_section(b.spec, b.file.materials);
   return b;
 }
 
 section::SectionSpec with_angles(const Blade& b, double lambda_h, double lambda_v) {
   section::SectionSpec s = b.spec;
-  s.geometry = analysis::with_wall_angles(std::get<section::BoxSpec>(b.spec.geometry), lambda_h, lambda_v);
+  s.geometry = study::with_wall_angles(std::get<section::BoxSpec>(b.spec.geometry), lambda_h, lambda_v);
   return s;
 }
 
-analysis::ParametricStudy ply_study(const Blade& b, bool horizontal, const std::vector<double>& angles) {
-  return analysis::run_parametric_study(horizontal ? "lambda_h_deg" : "lambda_v_deg", angles, [&](double a) {
+study::ParametricStudy ply_study(const Blade& b, bool horizontal, const std::vector<double>& angles) {
+  return study::run_parametric_study(horizontal ? "lambda_h_deg" : "lambda_v_deg", angles, [&](double a) {
     const section::SectionSpec s = horizontal ? with_angles(b, a, 0.0) : with_angles(b, 0.0, a);
-    return analysis::uniform_blade_case(b.layout, analysis::analyse_section(s, b.file.materials));
+    return study::uniform_blade_case(b.layout, study::analyse_section(s, b.file.materials));
   });
 }
 
-analysis::ParametricStudy tip_study(const Blade& b, bool sweep, const std::vector<double>& angles) {
-  return analysis::run_parametric_study(sweep ? "sweep_deg" : "anhedral_deg", angles, [&](double a) {
-    analysis::BladeLayout l = b.layout;
+study::ParametricStudy tip_study(const Blade& b, bool sweep, const std::vector<double>& angles) {
+  return study::run_parametric_study(sweep ? "sweep_deg" : "anhedral_deg", angles, [&](double a) {
+    study::BladeLayout l = b.layout;
     (sweep ? l.tip.sweep_deg : l.tip.anhedral_deg) = a;
-    return analysis::uniform_blade_case(l, b.baseline);
+    return study::uniform_blade_case(l, b.baseline);
   });
 }
 
-const analysis::StudyBranch& branch(const analysis::ParametricStudy& s, const std::string& label) {
-  const analysis::StudyBranch* b = s.branch(label);
+const study::StudyBranch& branch(const study::ParametricStudy& s, const std::string& label) {
+  const study::StudyBranch* b = s.branch(label);
   if (!b) throw std::runtime_error("no branch " + label + " in " + s.parameter);
   return *b;
 }
@@ -73,7 +73,7 @@ const analysis::StudyBranch& branch(const analysis::ParametricStudy& s, const st
 // Everything the tests look at, computed once per blade.
 struct Results {
   Blade blade;
-  analysis::ParametricStudy h, v, sweep, anhedral;
+  study::ParametricStudy h, v, sweep, anhedral;
 };
 
 const Results& results(const std::string& name) {
@@ -121,8 +121,8 @@ TEST(CompositeBlades, BaselineFrequenciesAreThoseOfASoftInPlaneHinglessBlade) {
 TEST(CompositeBlades, HorizontalWallsCoupleFlapTorsionVerticalWallsLagTorsion) {
   for (const char* name : kBlades) {
     const Blade& b = results(name).blade;
-    const beam::BeamSection h = analysis::analyse_section(with_angles(b, 30, 0), b.file.materials);
-    const beam::BeamSection v = analysis::analyse_section(with_angles(b, 0, 30), b.file.materials);
+    const beam::BeamSection h = study::analyse_section(with_angles(b, 30, 0), b.file.materials);
+    const beam::BeamSection v = study::analyse_section(with_angles(b, 0, 30), b.file.materials);
     auto coupling = [](const beam::BeamSection& s, int i) {  // i = 4: flap, 5: lag
       return s.stiffness(3, i) / std::sqrt(s.stiffness(3, 3) * s.stiffness(i, i));
     };
@@ -176,8 +176,8 @@ TEST(CompositeBlades, VerticalWallsMoveTheLagFrequenciesMore) {
     const Results& r = results(name);
     const Blade& b = r.blade;
     const double EI = b.baseline.stiffness(5, 5);
-    const double lost_h = 1 - analysis::analyse_section(with_angles(b, 90, 0), b.file.materials).stiffness(5, 5) / EI;
-    const double lost_v = 1 - analysis::analyse_section(with_angles(b, 0, 90), b.file.materials).stiffness(5, 5) / EI;
+    const double lost_h = 1 - study::analyse_section(with_angles(b, 90, 0), b.file.materials).stiffness(5, 5) / EI;
+    const double lost_v = 1 - study::analyse_section(with_angles(b, 0, 90), b.file.materials).stiffness(5, 5) / EI;
     EXPECT_GT(lost_v, lost_h) << name;
     for (const char* mode : {"1L", "2L"}) {
       const double h = branch(r.h, mode).range(), v = branch(r.v, mode).range();
@@ -191,13 +191,13 @@ TEST(CompositeBlades, VerticalWallsMoveTheLagFrequenciesMore) {
 TEST(CompositeBlades, ZeroSweepAndAnhedralIsTheStraightBlade) {
   for (const char* name : kBlades) {
     const Results& r = results(name);
-    analysis::BladeLayout straight = r.blade.layout;
+    study::BladeLayout straight = r.blade.layout;
     ASSERT_NEAR(straight.tip.length, (straight.rotor.radius - straight.rotor.root_offset) / (straight.elements + 1),
                 1e-9);
     straight.elements += straight.tip.elements;
     straight.tip = {};
-    const auto s = analysis::run_parametric_study("none", {0.0}, [&](double) {
-      return analysis::uniform_blade_case(straight, r.blade.baseline);
+    const auto s = study::run_parametric_study("none", {0.0}, [&](double) {
+      return study::uniform_blade_case(straight, r.blade.baseline);
     });
     const auto& swept = r.sweep;
     ASSERT_EQ(swept.values[swept.reference_index], 0.0);

@@ -19,8 +19,8 @@
 
 #include "../beam_support.hpp"
 #include "../test_support.hpp"
-#include "rota/analysis/free_vibration.hpp"
 #include "rota/beam/section_link.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 using namespace rota;
 
@@ -70,28 +70,28 @@ beam::StructuralCase epps_case(const beam::BeamSection& s, double sweep_deg, dou
 }
 
 struct Solved {
-  std::vector<analysis::Mode> modes;
+  std::vector<structure::Mode> modes;
   Eigen::MatrixXd M;  // mass matrix at the equilibrium (for the MAC)
 };
 
 Solved solve(const beam::StructuralCase& c, int count = 12) {
   const beam::BladeModel model(c);
-  analysis::ModesOptions o;
+  structure::ModesOptions o;
   o.count = count;
-  analysis::ModesResult r = analysis::solve_modes(model, o);
+  structure::ModesResult r = structure::solve_modes(model, o);
   return {r.modes, model.tangents(r.equilibrium.q).M};
 }
 
-const analysis::Mode& by_label(const std::vector<analysis::Mode>& modes, const std::string& label) {
+const structure::Mode& by_label(const std::vector<structure::Mode>& modes, const std::string& label) {
   for (const auto& m : modes)
     if (m.label == label) return m;
   throw std::runtime_error("no mode " + label);
 }
 
-bool flap_torsion(const analysis::Mode& m) { return m.participation.lag + m.participation.axial < 0.5; }
+bool flap_torsion(const structure::Mode& m) { return m.participation.lag + m.participation.axial < 0.5; }
 
 // Index of the flap-torsion mode nearest in frequency to f.
-int nearest_flap_torsion(const std::vector<analysis::Mode>& modes, double f) {
+int nearest_flap_torsion(const std::vector<structure::Mode>& modes, double f) {
   int best = -1;
   for (int i = 0; i < int(modes.size()); ++i)
     if (flap_torsion(modes[i]) && (best < 0 || std::abs(modes[i].frequency_hz - f) < std::abs(modes[best].frequency_hz - f)))
@@ -116,7 +116,7 @@ const BendingTable& bending(int tip_elements = 4) {
     for (int j = 0; j < 3; ++j) {
       const Solved r = solve(epps_case(strip_section(), 45.0 * s, kRpm[j], tip_elements));
       for (int k = 0; k < 3; ++k) {
-        const analysis::Mode& m = by_label(r.modes, std::to_string(k + 1) + "F");
+        const structure::Mode& m = by_label(r.modes, std::to_string(k + 1) + "F");
         EXPECT_GT(m.participation.flap, 0.9) << m.label << " sweep " << 45 * s << " rpm " << kRpm[j];
         t.f[s][j][k] = m.frequency_hz;
       }

@@ -13,12 +13,12 @@
 #include <limits>
 #include <sstream>
 
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/forward_flight.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/case_file.hpp"
-#include "rota/io/flight_output.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/flight/forward_flight.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/output/flight_output.hpp"
 
 using namespace rota;
 
@@ -26,14 +26,14 @@ namespace {
 
 struct Baseline {
   beam::StructuralCase structure;
-  io::BladeSpec spec;
+  input::BladeSpec spec;
 };
 
 Baseline load(const std::string& name) {
-  const io::Case c = io::load_case((std::filesystem::path(ROTA_EXAMPLES) / "forward_flight" / name).string());
+  const input::Case c = input::load_case((std::filesystem::path(ROTA_EXAMPLES) / "forward_flight" / name).string());
   Baseline b;
-  b.spec = io::required_blade(c);
-  b.structure = io::aeroelastic_case(c, b.spec);
+  b.spec = input::required_blade(c);
+  b.structure = input::aeroelastic_case(c, b.spec);
   return b;
 }
 
@@ -41,11 +41,11 @@ Baseline load(const std::string& name) {
 
 TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
   const Baseline b = load("soft_inplane_baseline.yaml");
-  std::vector<analysis::ForwardFlightResult> r;
+  std::vector<flight::ForwardFlightResult> r;
   for (double mu : {0.05, 0.15, 0.3}) {
-    rotor::FlightCondition fc = *b.spec.flight.flight;
+    flight::FlightCondition fc = *b.spec.flight.flight;
     fc.advance_ratio = mu;
-    r.push_back(analysis::solve_forward_flight(b.structure, fc, b.spec.flight.solution));
+    r.push_back(flight::solve_forward_flight(b.structure, fc, b.spec.flight.solution));
   }
   EXPECT_LT(r[1].controls.collective, r[0].controls.collective);
   EXPECT_LT(r[1].controls.collective, r[2].controls.collective);
@@ -59,9 +59,9 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
   // trimmed to the weight: C_T = C_W cos(alpha) + C_D sin(alpha), about C_W
   for (const auto& x : r) EXPECT_NEAR(x.thrust_coefficient, 0.005, 1e-4);
   // the lightly damped soft-in-plane lag mode at mu = 0.3 is stable (Floquet, 24 samples)
-  analysis::FloquetOptions fo;
+  flight::FloquetOptions fo;
   fo.coefficient_samples = 24;
-  const analysis::FloquetResult fl = analysis::floquet_stability(*r[2].blade, r[2].controls, 0.3, r[2].response, fo);
+  const flight::FloquetResult fl = flight::floquet_stability(*r[2].blade, r[2].controls, 0.3, r[2].response, fo);
   EXPECT_TRUE(fl.stable());
   bool lag = false;
   for (const auto& e : fl.exponents)
@@ -75,7 +75,7 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
 
 // Cases F1-F5 (examples/forward_flight/composite_two_cell_baseline.yaml, the report's Chapter X
 // the report's stated trends): the two-cell composite blade at mu = 0.3, one design change at a time
-// (io::with_parameter, as `rota sweep` makes them). "Sweep and ply angle change the 4/rev hub
+// (input::with_parameter, as `rota sweep` makes them). "Sweep and ply angle change the 4/rev hub
 // loads substantially, and ply orientation changes stability":
 //  - 20 deg of tip sweep raises the vibration objective by more than 30 % (shipped results: 58 %)
 //    and, through the flap-torsion coupling it brings, drives the 2F/1T pair unstable (the
@@ -88,8 +88,8 @@ TEST(ForwardFlightCases, SoftInplaneTrimTrendsAgainstAdvanceRatio) {
 namespace {
 
 struct CompositePoint {
-  analysis::ForwardFlightResult flight;
-  analysis::FloquetResult floquet;
+  flight::ForwardFlightResult flight;
+  flight::FloquetResult floquet;
   double objective = 0.0;
   // the largest real part of the exponents with one of these labels (-inf if none)
   double least_damped(std::initializer_list<const char*> labels) const {
@@ -107,16 +107,16 @@ CompositePoint composite_point(const std::vector<std::pair<std::string, double>>
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();
-  for (const auto& [path, value] : changes) text = io::with_parameter(text, file, path, value);
-  const io::Case c = io::parse_case(text, file);
-  const io::BladeSpec spec = io::required_blade(c);
+  for (const auto& [path, value] : changes) text = input::with_parameter(text, file, path, value);
+  const input::Case c = input::parse_case(text, file);
+  const input::BladeSpec spec = input::required_blade(c);
   CompositePoint p;
-  p.flight = analysis::solve_forward_flight(io::aeroelastic_case(c, spec), *spec.flight.flight, spec.flight.solution);
-  analysis::FloquetOptions fo;  // as `rota floquet`: the case's solution block
+  p.flight = flight::solve_forward_flight(input::aeroelastic_case(c, spec), *spec.flight.flight, spec.flight.solution);
+  flight::FloquetOptions fo;  // as `rota floquet`: the case's solution block
   fo.steps_per_rev = spec.flight.floquet_steps;
   fo.coefficient_samples = spec.flight.floquet_samples;
-  p.floquet = analysis::floquet_stability(*p.flight.blade, p.flight.controls, 0.3, p.flight.response, fo);
-  p.objective = analysis::vibration_objective(p.flight);
+  p.floquet = flight::floquet_stability(*p.flight.blade, p.flight.controls, 0.3, p.flight.response, fo);
+  p.objective = flight::vibration_objective(p.flight);
   return p;
 }
 

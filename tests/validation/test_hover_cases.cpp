@@ -2,9 +2,9 @@
 // and IX) against the report's stated qualitative findings, with the shipped examples
 // examples/hover/*.yaml (parameters and their provenance in each file's header; the plots and
 // tables in examples/hover/results/, docs/hover-cases.md). Each test runs a few points of the
-// shipped sweeps through the C++ API (io::load_case, io::aeroelastic_case,
-// analysis::hover_analysis), changing the swept quantity in the structural case (collective,
-// thrust, tip sweep, anhedral) or in the section (ply angles, analysis::with_wall_angles) rather
+// shipped sweeps through the C++ API (input::load_case, input::aeroelastic_case,
+// hover::hover_analysis), changing the swept quantity in the structural case (collective,
+// thrust, tip sweep, anhedral) or in the section (ply angles, study::with_wall_angles) rather
 // than re-reading edited files, so that a uniform blade is tuned once.
 //
 // The numbers quoted in the comments are the model's at the time of writing (the shipped CSVs).
@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "rota/analysis/composite_study.hpp"
-#include "rota/analysis/hover_analysis.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/hover/hover_analysis.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_file.hpp"
+#include "rota/study/composite_study.hpp"
 
 using namespace rota;
 
@@ -37,43 +37,43 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 struct HoverCase {
-  io::Case file;
-  io::BladeSpec spec;
+  input::Case file;
+  input::BladeSpec spec;
   beam::StructuralCase structure;  // airloads enabled, uniform blade tuned
 };
 
 HoverCase load(const std::string& name) {
-  HoverCase h{io::load_case(std::string(ROTA_EXAMPLES) + "/hover/" + name), {}, {}};
-  h.spec = io::required_blade(h.file);
-  h.structure = io::aeroelastic_case(h.file, h.spec);
+  HoverCase h{input::load_case(std::string(ROTA_EXAMPLES) + "/hover/" + name), {}, {}};
+  h.spec = input::required_blade(h.file);
+  h.structure = input::aeroelastic_case(h.file, h.spec);
   return h;
 }
 
 // The case with the ply angles of one wall family of its box section replaced (layup convention
-// of analysis::with_wall_angles: top +Lh / bottom -Lh; right +Lv / left -Lv / webs +Lv).
+// of with_wall_angles: top +Lh / bottom -Lh; right +Lv / left -Lv / webs +Lv).
 beam::StructuralCase with_plies(const HoverCase& h, std::optional<double> lambda_h, std::optional<double> lambda_v) {
-  io::Case c = h.file;
+  input::Case c = h.file;
   section::SectionSpec& s = c.sections.at(0);
-  s.geometry = analysis::with_wall_angles(std::get<section::BoxSpec>(s.geometry), lambda_h, lambda_v);
-  return io::aeroelastic_case(c, h.spec);
+  s.geometry = study::with_wall_angles(std::get<section::BoxSpec>(s.geometry), lambda_h, lambda_v);
+  return input::aeroelastic_case(c, h.spec);
 }
 
-analysis::HoverAnalysis hover(const beam::StructuralCase& c, const HoverCase& h) {
-  return analysis::hover_analysis(c, h.spec.aero.hover, h.spec.aero.stability);
+hover::HoverAnalysis hover_point(const beam::StructuralCase& c, const HoverCase& h) {
+  return hover::hover_analysis(c, h.spec.aero.hover, h.spec.aero.stability);
 }
 
-analysis::HoverAnalysis at_collective(const HoverCase& h, double rad) {
-  analysis::HoverOptions o = h.spec.aero.hover;
+hover::HoverAnalysis at_collective(const HoverCase& h, double rad) {
+  hover::HoverOptions o = h.spec.aero.hover;
   o.collective_deg = rad / kDeg;
   o.ct_over_sigma.reset();
-  return analysis::hover_analysis(h.structure, o, h.spec.aero.stability);
+  return hover::hover_analysis(h.structure, o, h.spec.aero.stability);
 }
 
-analysis::HoverAnalysis at_thrust(const beam::StructuralCase& c, const HoverCase& h, double ct_over_sigma) {
-  analysis::HoverOptions o = h.spec.aero.hover;
+hover::HoverAnalysis at_thrust(const beam::StructuralCase& c, const HoverCase& h, double ct_over_sigma) {
+  hover::HoverOptions o = h.spec.aero.hover;
   o.collective_deg.reset();
   o.ct_over_sigma = ct_over_sigma;
-  return analysis::hover_analysis(c, o, h.spec.aero.stability);
+  return hover::hover_analysis(c, o, h.spec.aero.stability);
 }
 
 beam::StructuralCase with_tip(const HoverCase& h, double sweep_deg, double anhedral_deg) {
@@ -83,17 +83,17 @@ beam::StructuralCase with_tip(const HoverCase& h, double sweep_deg, double anhed
   return c;
 }
 
-using Pick = std::function<bool(const analysis::Eigenvalue&)>;
+using Pick = std::function<bool(const hover::Eigenvalue&)>;
 
-std::vector<analysis::Eigenvalue> select(const analysis::HoverAnalysis& a, const Pick& pick) {
-  std::vector<analysis::Eigenvalue> out;
+std::vector<hover::Eigenvalue> select(const hover::HoverAnalysis& a, const Pick& pick) {
+  std::vector<hover::Eigenvalue> out;
   for (const auto& e : a.stability.eigenvalues)
     if (pick(e)) out.push_back(e);
   std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.s.imag() < y.s.imag(); });
   return out;
 }
 
-double max_real(const std::vector<analysis::Eigenvalue>& ev) {
+double max_real(const std::vector<hover::Eigenvalue>& ev) {
   double m = -std::numeric_limits<double>::infinity();
   for (const auto& e : ev) m = std::max(m, e.s.real());
   return m;
@@ -101,21 +101,21 @@ double max_real(const std::vector<analysis::Eigenvalue>& ev) {
 
 // Oscillatory modes (Im > 0.05/rev) in a frequency window, optionally not lag-dominated.
 Pick window(double lo, double hi, bool no_lag = false) {
-  return [=](const analysis::Eigenvalue& e) {
+  return [=](const hover::Eigenvalue& e) {
     return e.s.imag() > 0.05 && e.s.imag() >= lo && e.s.imag() <= hi && (!no_lag || e.participation.lag < 0.5);
   };
 }
 
 // The first lag mode of a soft-in-plane blade: the lowest oscillatory eigenvalue (below 1F; at
 // high thrust its flap share can exceed its lag share, so it is picked by frequency alone).
-analysis::Eigenvalue first_lag(const analysis::HoverAnalysis& a) {
+hover::Eigenvalue first_lag(const hover::HoverAnalysis& a) {
   const auto ev = select(a, window(0.3, 0.95));
   if (ev.empty()) throw std::runtime_error("no 1L between 0.3 and 0.95/rev");
   return ev.front();
 }
 
 // The lag-dominated eigenvalue of a window (2L).
-analysis::Eigenvalue lag_mode(const analysis::HoverAnalysis& a, double lo, double hi) {
+hover::Eigenvalue lag_mode(const hover::HoverAnalysis& a, double lo, double hi) {
   const auto ev = select(a, window(lo, hi));
   auto it = std::max_element(ev.begin(), ev.end(),
                              [](const auto& x, const auto& y) { return x.participation.lag < y.participation.lag; });
@@ -125,7 +125,7 @@ analysis::Eigenvalue lag_mode(const analysis::HoverAnalysis& a, double lo, doubl
 
 // The first lag mode of the stiff-in-plane Hodges-Ormiston blade (near 1.5/rev; lag share 0.77
 // or more over the collectives).
-analysis::Eigenvalue stiff_lag(const analysis::HoverAnalysis& a) { return lag_mode(a, 1.3, 1.8); }
+hover::Eigenvalue stiff_lag(const hover::HoverAnalysis& a) { return lag_mode(a, 1.3, 1.8); }
 
 }  // namespace
 
@@ -136,7 +136,7 @@ analysis::Eigenvalue stiff_lag(const analysis::HoverAnalysis& a) { return lag_mo
 TEST(HoverCases, V1V2IsotropicBladeAgainstCollective) {
   const HoverCase h = load("hodges_ormiston_stiff_inplane.yaml");
   const double R = h.structure.rotor.radius;
-  std::vector<analysis::HoverAnalysis> a;
+  std::vector<hover::HoverAnalysis> a;
   for (double th : {0.0, 0.1, 0.2, 0.3, 0.4}) a.push_back(at_collective(h, th));
 
   for (std::size_t k = 1; k < a.size(); ++k) {
@@ -212,8 +212,8 @@ TEST(HoverCases, V3AxialModeMattersForTheEigenvaluesNotTheEquilibrium) {
     EXPECT_NEAR(tu.u3, tn.u3, 1e-12 * std::max(1.0, std::abs(tu.u3)));
     EXPECT_NEAR(tu.twist, tn.twist, 1e-12);
     // 1F between 0.85 and 1.3 /rev (0.896 /rev at 0.4 rad without the axial mode, converged in the mesh)
-    auto flap = [](const analysis::HoverAnalysis& a) { return select(a, window(0.85, 1.3, true)).at(0).s; };
-    auto tors = [](const analysis::HoverAnalysis& a) { return select(a, window(4.0, 6.0, true)).at(0).s; };
+    auto flap = [](const hover::HoverAnalysis& a) { return select(a, window(0.85, 1.3, true)).at(0).s; };
+    auto tors = [](const hover::HoverAnalysis& a) { return select(a, window(4.0, 6.0, true)).at(0).s; };
     // axial mode used: the full solution within 2e-3 per rev (model: < 5e-4)
     EXPECT_LT(std::abs(flap(u) - flap(f)), 2e-3) << th;
     EXPECT_LT(std::abs(stiff_lag(u).s - stiff_lag(f).s), 2e-3) << th;
@@ -266,10 +266,10 @@ TEST(HoverCases, V4LagDampingOfTheSingleCellBladeDependsOnTheVerticalPlySign) {
 // sweep, the least damped mode of the lowest six 2L at -0.0044).
 TEST(HoverCases, H3SweepCausesFlapTorsionCoalescenceAndInstabilityWithTheModifiedTorsion) {
   const HoverCase mod = load("uniform_soft_inplane_torsion_3263.yaml");
-  auto pair = [](const analysis::HoverAnalysis& a) { return select(a, window(2.8, 3.8, true)); };
-  std::map<int, std::vector<analysis::Eigenvalue>> p;
+  auto pair = [](const hover::HoverAnalysis& a) { return select(a, window(2.8, 3.8, true)); };
+  std::map<int, std::vector<hover::Eigenvalue>> p;
   for (int sw : {0, 10, 20, 40}) {
-    p[sw] = pair(hover(with_tip(mod, sw, 0), mod));
+    p[sw] = pair(hover_point(with_tip(mod, sw, 0), mod));
     ASSERT_EQ(p[sw].size(), 2u) << sw;
   }
   auto gap = [&](int sw) { return std::abs(p[sw][1].s.imag() - p[sw][0].s.imag()); };
@@ -284,7 +284,7 @@ TEST(HoverCases, H3SweepCausesFlapTorsionCoalescenceAndInstabilityWithTheModifie
 
   const HoverCase base = load("uniform_soft_inplane_baseline.yaml");
   for (int sw : {0, 20, 40}) {
-    const auto a = hover(with_tip(base, sw, 0), base);
+    const auto a = hover_point(with_tip(base, sw, 0), base);
     EXPECT_LT(max_real(select(a, window(2.5, 6.0, true))), -0.15) << sw;  // 2F, 1T: -0.17 to -0.28
     EXPECT_LT(max_real(select(a, window(0.0, 6.0))), -0.002) << sw;       // all six: 2L -0.0044..-0.0082
   }
@@ -297,8 +297,8 @@ TEST(HoverCases, H3SweepCausesFlapTorsionCoalescenceAndInstabilityWithTheModifie
 // damped, 2L, -0.0033 at -5 deg, -0.0044 at 0).
 TEST(HoverCases, H4AnhedralRemovesTheLagTorsionInstabilityOfTheModifiedTorsion) {
   const HoverCase mod = load("uniform_soft_inplane_torsion_4340.yaml");
-  std::map<int, analysis::HoverAnalysis> a;
-  for (int an : {-20, 0, 20}) a[an] = hover(with_tip(mod, 0, an), mod);
+  std::map<int, hover::HoverAnalysis> a;
+  for (int an : {-20, 0, 20}) a[an] = hover_point(with_tip(mod, 0, an), mod);
   EXPECT_GT(lag_mode(a[0], 4.0, 4.8).s.real(), 0.002);
   for (int an : {-20, 20}) {
     EXPECT_LT(lag_mode(a[an], 4.0, 4.8).s.real(), -0.02) << an;
@@ -313,7 +313,7 @@ TEST(HoverCases, H4AnhedralRemovesTheLagTorsionInstabilityOfTheModifiedTorsion) 
 
   const HoverCase base = load("uniform_soft_inplane_baseline.yaml");
   for (int an : {-20, 0, 20})
-    EXPECT_LT(max_real(select(hover(with_tip(base, 0, an), base), window(0.0, 6.0))), -0.002) << an;
+    EXPECT_LT(max_real(select(hover_point(with_tip(base, 0, an), base), window(0.0, 6.0))), -0.002) << an;
 }
 
 // H6 (Figs. 9.21-9.22): tip sweep, two-cell composite blade (zero ply angle), C_T/sigma 0.07.
@@ -325,7 +325,7 @@ TEST(HoverCases, H6TipSweepDestabilizesTheTwoCellBlade) {
   const HoverCase h = load("composite_two_cell_hover.yaml");
   const std::map<int, double> bound = {{0, -0.2}, {20, 0.03}, {40, 0.1}};
   for (const auto& [sw, b] : bound) {
-    const double m = max_real(select(hover(with_tip(h, sw, 0), h), window(2.0, 6.0, true)));
+    const double m = max_real(select(hover_point(with_tip(h, sw, 0), h), window(2.0, 6.0, true)));
     if (sw == 0)
       EXPECT_LT(m, b) << sw;
     else
@@ -343,7 +343,7 @@ TEST(HoverCases, H7HorizontalPlyAngleRemovesTheSweepInducedInstability) {
   const HoverCase h = load("composite_two_cell_hover_sweep20.yaml");
   ASSERT_EQ(h.structure.blade.tip.sweep_deg, 20.0);
   auto worst = [&](double lh) {
-    return max_real(select(hover(with_plies(h, lh, std::nullopt), h), window(2.0, 6.0, true)));
+    return max_real(select(hover_point(with_plies(h, lh, std::nullopt), h), window(2.0, 6.0, true)));
   };
   EXPECT_GT(worst(0.0), 0.03);
   EXPECT_LT(worst(-20.0), -0.05);
@@ -351,7 +351,7 @@ TEST(HoverCases, H7HorizontalPlyAngleRemovesTheSweepInducedInstability) {
   // the instability is the sweep's: the same blade with the tip straight is stable (-0.326)
   beam::StructuralCase straight = with_plies(h, 0.0, std::nullopt);
   straight.blade.tip.sweep_deg = 0.0;
-  EXPECT_LT(max_real(select(hover(straight, h), window(2.0, 6.0, true))), -0.2);
+  EXPECT_LT(max_real(select(hover_point(straight, h), window(2.0, 6.0, true))), -0.2);
 }
 
 // H5 (Figs. 9.15-9.20): the single-cell composite blade at C_T/sigma = 0.07 against the ply
@@ -364,7 +364,7 @@ TEST(HoverCases, H7HorizontalPlyAngleRemovesTheSweepInducedInstability) {
 // decides the lag damping by its sign (1L real part +0.027 at Lambda_v = +15, -0.060 at -15).
 TEST(HoverCases, H5PlyAnglesOfTheSingleCellBlade) {
   const HoverCase h = load("composite_single_cell_hover.yaml");
-  auto torsion = [](const analysis::HoverAnalysis& a) {
+  auto torsion = [](const hover::HoverAnalysis& a) {
     const auto ev = select(a, window(2.0, 7.0));
     return *std::min_element(ev.begin(), ev.end(), [](const auto& x, const auto& y) { return x.s.real() < y.s.real(); });
   };
@@ -372,7 +372,7 @@ TEST(HoverCases, H5PlyAnglesOfTheSingleCellBlade) {
     double lo = 1e9, hi = -1e9;
     for (double l : {-30.0, 0.0, 30.0}) {
       const auto c = horizontal ? with_plies(h, l, std::nullopt) : with_plies(h, std::nullopt, l);
-      const auto t = torsion(hover(c, h));
+      const auto t = torsion(hover_point(c, h));
       EXPECT_LT(t.s.real(), -1.0) << l;  // the heavily damped torsion mode is the one picked
       lo = std::min(lo, t.s.imag());
       hi = std::max(hi, t.s.imag());
@@ -381,7 +381,7 @@ TEST(HoverCases, H5PlyAnglesOfTheSingleCellBlade) {
   };
   EXPECT_GT(span(true), 3.0 * span(false));  // 1.95 vs 0.35 per rev: margin 1.8
 
-  const auto overdamped = hover(with_plies(h, 12.5, std::nullopt), h);
+  const auto overdamped = hover_point(with_plies(h, 12.5, std::nullopt), h);
   int real_roots = 0;
   for (const auto& e : overdamped.stability.eigenvalues)
     if (std::abs(e.s.imag()) < 1e-9 && std::abs(e.s.real()) < 2.0) {
@@ -391,6 +391,6 @@ TEST(HoverCases, H5PlyAnglesOfTheSingleCellBlade) {
   EXPECT_EQ(real_roots, 2);
   EXPECT_TRUE(select(overdamped, window(0.8, 1.6, true)).empty());  // no oscillatory 1F left
 
-  EXPECT_GT(first_lag(hover(with_plies(h, std::nullopt, 15.0), h)).s.real(), 0.01);
-  EXPECT_LT(first_lag(hover(with_plies(h, std::nullopt, -15.0), h)).s.real(), -0.03);
+  EXPECT_GT(first_lag(hover_point(with_plies(h, std::nullopt, 15.0), h)).s.real(), 0.01);
+  EXPECT_LT(first_lag(hover_point(with_plies(h, std::nullopt, -15.0), h)).s.real(), -0.03);
 }

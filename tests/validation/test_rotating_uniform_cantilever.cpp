@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "../test_support.hpp"
-#include "rota/analysis/free_vibration.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -38,7 +38,7 @@ TEST(RotatingUniformCantilever, FirstFlapAndLagWithinHalfPercentAtEverySpeed) {
     c.rotor.rpm = mu[i] * 60.0 / (2.0 * M_PI);  // Omega = mu with unit EI, m, L
     c.blade.elements = 20;
     c.blade.stations = {{0.0, from_engineering(p), "uniform"}};
-    const auto modes = analysis::solve_modes(BladeModel(c), {6, true}).modes;
+    const auto modes = structure::solve_modes(BladeModel(c), {6, true}).modes;
     double wf = 0, wl = 0;
     for (const auto& m : modes) {
       if (m.label == "1F") wf = 2 * M_PI * m.frequency_hz;

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "rota/analysis/fan_diagram.hpp"
-#include "rota/analysis/free_vibration.hpp"
 #include "rota/beam/blade_element.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "rota/structure/fan_diagram.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -40,17 +40,17 @@ StructuralCase uniform_case(int elements, double rpm, double k_m = 1e-4) {
   return c;
 }
 
-std::vector<double> omegas(const std::vector<analysis::Mode>& modes, char family) {
+std::vector<double> omegas(const std::vector<structure::Mode>& modes, char family) {
   std::vector<double> w;
   for (const auto& m : modes)
     if (m.label.back() == family) w.push_back(2 * M_PI * m.frequency_hz);
   return w;
 }
 
-std::vector<analysis::Mode> modes_of(const StructuralCase& c, int count) {
-  analysis::ModesOptions o;
+std::vector<structure::Mode> modes_of(const StructuralCase& c, int count) {
+  structure::ModesOptions o;
   o.count = count;
-  return analysis::solve_modes(BladeModel(c), o).modes;
+  return structure::solve_modes(BladeModel(c), o).modes;
 }
 
 }  // namespace
@@ -134,8 +134,8 @@ TEST(BeamInvariance, ZeroSweepTipEqualsStraightBlade) {
   StructuralCase tipped = straight;
   tipped.blade.elements = 10;
   tipped.blade.tip = {1.0 / 11.0, 0.0, 0.0, 1};
-  const auto a = analysis::solve_modes(BladeModel(straight), {8, true});
-  const auto b = analysis::solve_modes(BladeModel(tipped), {8, true});
+  const auto a = structure::solve_modes(BladeModel(straight), {8, true});
+  const auto b = structure::solve_modes(BladeModel(tipped), {8, true});
   EXPECT_NEAR(a.equilibrium.tip.u3, b.equilibrium.tip.u3, 1e-12 * std::abs(a.equilibrium.tip.u3));
   EXPECT_NEAR(a.equilibrium.tip.twist, b.equilibrium.tip.twist, 1e-11 * std::abs(a.equilibrium.tip.twist) + 1e-14);
   for (int i = 0; i < 8; ++i) EXPECT_NEAR(a.modes[i].frequency_hz / b.modes[i].frequency_hz, 1.0, 1e-10);
@@ -149,7 +149,7 @@ TEST(BeamInvariance, RefinedSweptTipConverges) {
   auto freqs = [](int tip_elements) {
     StructuralCase c = uniform_case(10, 120.0, 0.02);
     c.blade.tip = {0.12, 30.0, 0.0, tip_elements};
-    const auto modes = analysis::solve_modes(BladeModel(c), {6, true}).modes;
+    const auto modes = structure::solve_modes(BladeModel(c), {6, true}).modes;
     std::vector<double> f;
     for (const auto& m : modes) f.push_back(m.frequency_hz);
     return f;
@@ -206,7 +206,7 @@ TEST(BeamFanDiagram, BranchesFollowTheModeShapesThroughACrossing) {
   const StructuralCase c = uniform_case(10, 0.0, 0.02);
   std::vector<double> rpm;
   for (double r = 0; r <= 90.0; r += 10.0) rpm.push_back(r);  // Omega up to 9.4 rad/s
-  const analysis::FanResult fan = analysis::fan_diagram(c, rpm, 4);
+  const structure::FanResult fan = structure::fan_diagram(c, rpm, 4);
   StructuralCase last = c;
   last.rotor.rpm = rpm.back();
   const auto modes = modes_of(last, 6);
@@ -239,8 +239,8 @@ TEST(BeamFanDiagram, AVeeringIsReportedAsAChangeOfCharacter) {
   c.blade.pretwist = {{0.0, 0.0}, {1.0, -30.0}};
   std::vector<double> rpm;
   for (double r = 0; r <= 90.0; r += 5.0) rpm.push_back(r);
-  const analysis::FanResult fan = analysis::fan_diagram(c, rpm, 4);
-  const analysis::FanBranch *flap = nullptr, *lag = nullptr;
+  const structure::FanResult fan = structure::fan_diagram(c, rpm, 4);
+  const structure::FanBranch *flap = nullptr, *lag = nullptr;
   for (const auto& b : fan.branches) {
     if (b.label == "1F") flap = &b;
     if (b.label == "1L") lag = &b;

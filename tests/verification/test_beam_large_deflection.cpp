@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "../planar_beam_reference.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 using namespace rota;
 
@@ -45,7 +45,7 @@ TipResult solve(int elements, const beam::BeamSection& s, const Eigen::Vector3d&
   c.blade.stations = {{0.0, s, "s"}};
   c.loads.tip_force = force;
   c.loads.tip_moment = moment;
-  const analysis::StaticResult r = analysis::solve_static(beam::BladeModel(c));
+  const structure::StaticResult r = structure::solve_static(beam::BladeModel(c));
   return {Eigen::Vector3d(r.tip.u1, r.tip.u2, r.tip.u3) / kL, r.tip.twist, r.iterations, r.load_steps};
 }
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "rota/analysis/free_vibration.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 using namespace rota;
 using namespace rota::beam;
@@ -36,7 +36,7 @@ StructuralCase base_case() {
 
 std::vector<double> frequencies(const StructuralCase& c) {
   std::vector<double> f;
-  for (const auto& m : analysis::solve_modes(BladeModel(c), {6, true}).modes) f.push_back(m.frequency_hz);
+  for (const auto& m : structure::solve_modes(BladeModel(c), {6, true}).modes) f.push_back(m.frequency_hz);
   return f;
 }
 
@@ -68,8 +68,8 @@ TEST(BeamOptions, RestrainedRootWarpingStiffensTorsionOnly) {
   restrained.blade.tip = {};
   StructuralCase free = restrained;
   free.blade.options.restrained_root_warping = false;
-  const auto mr = analysis::solve_modes(BladeModel(restrained), {6, true}).modes;
-  const auto mf = analysis::solve_modes(BladeModel(free), {6, true}).modes;
+  const auto mr = structure::solve_modes(BladeModel(restrained), {6, true}).modes;
+  const auto mf = structure::solve_modes(BladeModel(free), {6, true}).modes;
   for (size_t i = 0; i < mr.size(); ++i) {
     ASSERT_EQ(mr[i].label, mf[i].label);
     if (mr[i].label.back() == 'T') {

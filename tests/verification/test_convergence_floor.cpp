@@ -1,4 +1,4 @@
-// Convergence decisions that know the round-off floor (src/rota/analysis/convergence.hpp): the
+// Convergence decisions that know the round-off floor (src/rota/numerics/convergence.hpp): the
 // decision itself; the same problem in units scaled by 1e6 converges the same way (the floor and
 // the tolerance are relative to the problem's own scale); a tolerance below the floor is met at
 // the floor and said so; a case that does not converge still throws, with a short summary.
@@ -9,14 +9,14 @@
 #include <string>
 
 #include "../beam_support.hpp"
-#include "rota/analysis/convergence.hpp"
-#include "rota/analysis/forward_flight.hpp"
-#include "rota/analysis/hover_equilibrium.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
 #include "rota/core/error.hpp"
+#include "rota/flight/forward_flight.hpp"
+#include "rota/hover/hover_equilibrium.hpp"
+#include "rota/numerics/convergence.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 using namespace rota;
-using analysis::Convergence;
+using numerics::Convergence;
 
 namespace {
 
@@ -58,16 +58,16 @@ beam::StructuralCase scaled_soft_inplane(double scale) {
   return c;
 }
 
-rotor::FlightCondition propulsive(double mu) {
-  rotor::FlightCondition fc;
+flight::FlightCondition propulsive(double mu) {
+  flight::FlightCondition fc;
   fc.advance_ratio = mu;
   fc.helicopter.weight_coefficient = 0.005;
   fc.helicopter.flat_plate_area_ratio = 0.01;
   return fc;
 }
 
-analysis::ForwardFlightOptions small_basis() {
-  analysis::ForwardFlightOptions o;
+flight::ForwardFlightOptions small_basis() {
+  flight::ForwardFlightOptions o;
   o.basis.modes = 6;
   o.harmonics = 4;
   return o;
@@ -78,10 +78,10 @@ analysis::ForwardFlightOptions small_basis() {
 // The decision: below the tolerance is converged at once; above it but within the floor band only
 // once the residual stops falling (or the loop says it can fall no further); above both, never.
 TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
-  const double floor = analysis::roundoff_floor(1.0);
-  EXPECT_DOUBLE_EQ(floor, analysis::kFloorSafety * kEps);
+  const double floor = numerics::roundoff_floor(1.0);
+  EXPECT_DOUBLE_EQ(floor, numerics::kFloorSafety * kEps);
   {
-    analysis::ConvergenceTest t;
+    numerics::ConvergenceTest t;
     EXPECT_FALSE(t.check({1e-3, floor, 1e-9}, 0));
     EXPECT_TRUE(t.check({1e-10, floor, 1e-9}, 1));
     EXPECT_EQ(t.result().accepted_by, Convergence::AcceptedBy::tolerance);
@@ -89,7 +89,7 @@ TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
     EXPECT_DOUBLE_EQ(t.result().residual, 1e-10);
   }
   {
-    analysis::ConvergenceTest t;  // a tolerance under the floor
+    numerics::ConvergenceTest t;  // a tolerance under the floor
     EXPECT_FALSE(t.check({1e-3, floor, 1e-18}, 0));
     EXPECT_FALSE(t.check({2.0 * floor, floor, 1e-18}, 1));  // fell a lot: may fall further
     EXPECT_TRUE(t.check({1.5 * floor, floor, 1e-18}, 2));   // stopped falling, within the band
@@ -97,12 +97,12 @@ TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
     EXPECT_DOUBLE_EQ(t.result().floor, floor);
   }
   {
-    analysis::ConvergenceTest t;  // the loop knows it stalled
+    numerics::ConvergenceTest t;  // the loop knows it stalled
     EXPECT_TRUE(t.check({3.0 * floor, floor, 1e-18}, 0, true));
     EXPECT_EQ(t.result().accepted_by, Convergence::AcceptedBy::floor);
   }
   {
-    analysis::ConvergenceTest t;  // stalled well above the floor: not converged
+    numerics::ConvergenceTest t;  // stalled well above the floor: not converged
     EXPECT_FALSE(t.check({1e-6, floor, 1e-9}, 0));
     EXPECT_FALSE(t.check({0.9e-6, floor, 1e-9}, 1, true));
     EXPECT_FALSE(t.at_floor());
@@ -110,10 +110,10 @@ TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
     EXPECT_NE(s.find("first 1.00e-06, best 9.00e-07, last 9.00e-07 after 1 iterations"), std::string::npos) << s;
   }
   {
-    analysis::ConvergenceTest t;  // several parts: each within its tolerance or its floor
-    EXPECT_FALSE(t.check(std::vector<analysis::ResidualPart>{{1e-10, floor, 1e-9}, {1e-3, 1e-16, 1e-12}}, 0));
+    numerics::ConvergenceTest t;  // several parts: each within its tolerance or its floor
+    EXPECT_FALSE(t.check(std::vector<numerics::ResidualPart>{{1e-10, floor, 1e-9}, {1e-3, 1e-16, 1e-12}}, 0));
     EXPECT_DOUBLE_EQ(t.result().residual, 1e-3);  // the governing part is reported
-    EXPECT_TRUE(t.check(std::vector<analysis::ResidualPart>{{1e-10, floor, 1e-9}, {2e-16, 1e-16, 1e-18}}, 1, true));
+    EXPECT_TRUE(t.check(std::vector<numerics::ResidualPart>{{1e-10, floor, 1e-9}, {2e-16, 1e-16, 1e-18}}, 1, true));
     EXPECT_EQ(t.result().accepted_by, Convergence::AcceptedBy::floor);
     EXPECT_DOUBLE_EQ(t.result().tolerance, 1e-18);
   }
@@ -122,8 +122,8 @@ TEST(ConvergenceTest, AcceptsBelowTheToleranceOrAtTheFloorOnceStalled) {
 // The static equilibrium of the same blade in units scaled by 1e6: the same iterations, the same
 // acceptance and the same deflections (to 1e-8), the residual relative to the force scale alike.
 TEST(ConvergenceFloor, StaticEquilibriumInScaledUnitsConvergesTheSameWay) {
-  const analysis::StaticResult a = analysis::solve_static(beam::BladeModel(scaled_blade(1.0, false)));
-  const analysis::StaticResult b = analysis::solve_static(beam::BladeModel(scaled_blade(1e6, false)));
+  const structure::StaticResult a = structure::solve_static(beam::BladeModel(scaled_blade(1.0, false)));
+  const structure::StaticResult b = structure::solve_static(beam::BladeModel(scaled_blade(1e6, false)));
   EXPECT_GT(std::abs(a.tip.u3), 0.005);  // a nonlinear problem: a few Newton iterations
   EXPECT_GE(a.iterations, 3);
   EXPECT_EQ(a.convergence.accepted_by, b.convergence.accepted_by);
@@ -140,10 +140,10 @@ TEST(ConvergenceFloor, StaticEquilibriumInScaledUnitsConvergesTheSameWay) {
 // Hover trimmed to a thrust, same scaling (the air density with the mass: the Lock number and
 // the coefficients unchanged).
 TEST(ConvergenceFloor, HoverInScaledUnitsConvergesTheSameWay) {
-  analysis::HoverOptions o;
+  hover::HoverOptions o;
   o.ct_over_sigma = 0.06;
-  const analysis::HoverResult a = analysis::solve_hover(scaled_blade(1.0, true), o);
-  const analysis::HoverResult b = analysis::solve_hover(scaled_blade(1e6, true), o);
+  const hover::HoverResult a = hover::solve_hover(scaled_blade(1.0, true), o);
+  const hover::HoverResult b = hover::solve_hover(scaled_blade(1e6, true), o);
   EXPECT_EQ(a.convergence.accepted_by, b.convergence.accepted_by);
   EXPECT_NEAR(a.coupled_iterations, b.coupled_iterations, 1);
   EXPECT_LT(relative(b.collective_deg, a.collective_deg), 1e-8);
@@ -158,10 +158,10 @@ TEST(ConvergenceFloor, HoverInScaledUnitsConvergesTheSameWay) {
 // with the mass itself: with them the scaled problem is another weighting of the same equations,
 // so the basis here is the modes alone.)
 TEST(ConvergenceFloor, ForwardFlightInScaledUnitsConvergesTheSameWay) {
-  analysis::ForwardFlightOptions o = small_basis();
+  flight::ForwardFlightOptions o = small_basis();
   o.basis.axial_dofs = false;
-  const analysis::ForwardFlightResult a = analysis::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), o);
-  const analysis::ForwardFlightResult b = analysis::solve_forward_flight(scaled_soft_inplane(1e6), propulsive(0.3), o);
+  const flight::ForwardFlightResult a = flight::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), o);
+  const flight::ForwardFlightResult b = flight::solve_forward_flight(scaled_soft_inplane(1e6), propulsive(0.3), o);
   EXPECT_EQ(a.convergence.accepted_by, b.convergence.accepted_by);
   EXPECT_NEAR(a.iterations, b.iterations, 1);
   EXPECT_LT(relative(b.controls.collective, a.controls.collective), 1e-8);
@@ -172,48 +172,48 @@ TEST(ConvergenceFloor, ForwardFlightInScaledUnitsConvergesTheSameWay) {
 
 // A tolerance no arithmetic can meet: the equilibrium is accepted at the floor and says so.
 TEST(ConvergenceFloor, StaticToleranceBelowTheFloorIsMetAtTheFloor) {
-  analysis::StaticOptions o;
+  structure::StaticOptions o;
   o.tolerance = 1e-18;
-  const analysis::StaticResult r = analysis::solve_static(beam::BladeModel(scaled_blade(1.0, false)), o);
+  const structure::StaticResult r = structure::solve_static(beam::BladeModel(scaled_blade(1.0, false)), o);
   EXPECT_EQ(r.convergence.accepted_by, Convergence::AcceptedBy::floor);
   EXPECT_DOUBLE_EQ(r.convergence.tolerance, 1e-18);
   EXPECT_GT(r.convergence.floor, 1e-18);
-  EXPECT_LE(r.convergence.residual, analysis::kFloorBand * r.convergence.floor);
+  EXPECT_LE(r.convergence.residual, numerics::kFloorBand * r.convergence.floor);
   // the same solution as at the default tolerance
-  const analysis::StaticResult d = analysis::solve_static(beam::BladeModel(scaled_blade(1.0, false)));
+  const structure::StaticResult d = structure::solve_static(beam::BladeModel(scaled_blade(1.0, false)));
   EXPECT_LT(relative(r.tip.u3, d.tip.u3), 1e-8);
 }
 
 TEST(ConvergenceFloor, HoverToleranceBelowTheFloorIsMetAtTheFloor) {
-  analysis::HoverOptions o;
+  hover::HoverOptions o;
   o.collective_deg = 8.0;
   o.tolerance = 1e-18;
-  const analysis::HoverResult r = analysis::solve_hover(scaled_blade(1.0, true), o);
+  const hover::HoverResult r = hover::solve_hover(scaled_blade(1.0, true), o);
   EXPECT_EQ(r.convergence.accepted_by, Convergence::AcceptedBy::floor);
-  EXPECT_LE(r.convergence.residual, analysis::kFloorBand * r.convergence.floor);
+  EXPECT_LE(r.convergence.residual, numerics::kFloorBand * r.convergence.floor);
 }
 
 // The forward-flight trim asked for 1e-18 (as the sensitivities' re-solves ask for 1e-12 on a
 // processor whose floor is above it): met at the floor, not reported as a failure.
 TEST(ConvergenceFloor, ForwardFlightToleranceBelowTheFloorIsMetAtTheFloor) {
-  analysis::ForwardFlightOptions o = small_basis();
+  flight::ForwardFlightOptions o = small_basis();
   o.tolerance = 1e-18;
   o.continuation = false;
-  const analysis::ForwardFlightResult r = analysis::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), o);
+  const flight::ForwardFlightResult r = flight::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), o);
   EXPECT_EQ(r.convergence.accepted_by, Convergence::AcceptedBy::floor);
   EXPECT_GT(r.convergence.floor, 1e-18);
-  EXPECT_LE(r.convergence.residual, analysis::kFloorBand * r.convergence.floor);
+  EXPECT_LE(r.convergence.residual, numerics::kFloorBand * r.convergence.floor);
   EXPECT_LT(r.iterations, o.max_iterations);
 }
 
 // A nonlinear equilibrium allowed one Newton iteration per load step and no load stepping does
 // not converge: ConvergenceError with first, best and last residual, not the whole history.
 TEST(ConvergenceFloor, NonConvergenceThrowsWithAShortSummary) {
-  analysis::StaticOptions o;
+  structure::StaticOptions o;
   o.max_iterations = 1;
   o.max_load_steps = 1;
   try {
-    analysis::solve_static(beam::BladeModel(scaled_blade(1.0, false)), o);
+    structure::solve_static(beam::BladeModel(scaled_blade(1.0, false)), o);
     FAIL() << "converged in one Newton iteration";
   } catch (const ConvergenceError& e) {
     const std::string m = e.what();
@@ -224,11 +224,11 @@ TEST(ConvergenceFloor, NonConvergenceThrowsWithAShortSummary) {
     EXPECT_NE(m.find("allow more Newton iterations"), std::string::npos) << m;
     EXPECT_LT(m.size(), 500u) << m;
   }
-  analysis::ForwardFlightOptions f = small_basis();
+  flight::ForwardFlightOptions f = small_basis();
   f.max_iterations = 1;
   f.continuation = false;
   try {
-    analysis::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), f);
+    flight::solve_forward_flight(scaled_soft_inplane(1.0), propulsive(0.3), f);
     FAIL() << "trimmed in one Newton iteration";
   } catch (const ConvergenceError& e) {
     const std::string m = e.what();

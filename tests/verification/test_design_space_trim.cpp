@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "rota/analysis/forward_flight.hpp"
 #include "rota/core/error.hpp"
+#include "rota/flight/forward_flight.hpp"
 #include "../optimization/optimization_support.hpp"
 
 using namespace rota;
@@ -50,15 +50,15 @@ TEST(DesignSpaceTrim, FortyDesignsOfTheTwoCellBladeTrimOrSayWhy) {
        -90, 90, 0, 18},
       {"sweep", "blade.tip.sweep_deg", 0, 40, 0, 4},
       {"anhedral", "blade.tip.anhedral_deg", -20, 20, 0, 4}};
-  const optimize::DesignBuilder build = io::design_builder(text, file, vars);
-  const io::Case c = io::parse_case(text, file);
-  const analysis::ForwardFlightOptions fo = io::required_blade(c).flight.solution;
+  const optimize::DesignBuilder build = input::design_builder(text, file, vars);
+  const input::Case c = input::parse_case(text, file);
+  const flight::ForwardFlightOptions fo = input::required_blade(c).flight.solution;
   int trimmed = 0, explained = 0;
   for (const Eigen::Vector4d& x : latin_hypercube(40, 20261219)) {
     std::string outcome = "trimmed";
     try {
-      const analysis::DesignPoint d = build(x);
-      const analysis::ForwardFlightResult r = analysis::solve_forward_flight(d.structure, d.flight, fo);
+      const flight::DesignPoint d = build(x);
+      const flight::ForwardFlightResult r = flight::solve_forward_flight(d.structure, d.flight, fo);
       ++trimmed;
       outcome += " in " + std::to_string(r.iterations) + " iterations";
     } catch (const ConvergenceError& e) {

@@ -11,11 +11,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "rota/analysis/flight_sensitivity.hpp"
-#include "rota/analysis/rigid_trim.hpp"
-#include "rota/io/blade_case.hpp"
-#include "rota/io/case_edit.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/flight/flight_sensitivity.hpp"
+#include "rota/flight/rigid_trim.hpp"
+#include "rota/input/blade_case.hpp"
+#include "rota/input/case_edit.hpp"
+#include "rota/input/case_file.hpp"
 
 using namespace rota;
 
@@ -41,26 +41,26 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 struct FlightCase {
   std::string text, file;
 
-  analysis::DesignPoint design(const std::string& t) const {
-    const io::Case c = io::parse_case(t, file);
-    const io::BladeSpec spec = io::required_blade(c);
-    return {io::aeroelastic_case(c, spec), *spec.flight.flight};
+  flight::DesignPoint design(const std::string& t) const {
+    const input::Case c = input::parse_case(t, file);
+    const input::BladeSpec spec = input::required_blade(c);
+    return {input::aeroelastic_case(c, spec), *spec.flight.flight};
   }
-  analysis::DesignPoint design() const { return design(text); }
-  analysis::ForwardFlightOptions options() const {
-    return io::required_blade(io::parse_case(text, file)).flight.solution;
+  flight::DesignPoint design() const { return design(text); }
+  flight::ForwardFlightOptions options() const {
+    return input::required_blade(input::parse_case(text, file)).flight.solution;
   }
-  analysis::DesignParameter parameter(const std::string& path, double zero_scale = 1.0) const {
-    analysis::DesignParameter p;
+  flight::DesignParameter parameter(const std::string& path, double zero_scale = 1.0) const {
+    flight::DesignParameter p;
     p.name = path;
-    p.value = io::parameter_value(text, file, path);
+    p.value = input::parameter_value(text, file, path);
     p.zero_scale = zero_scale;
-    p.at = [this, path](double v) { return design(io::with_parameter(text, file, path, v)); };
+    p.at = [this, path](double v) { return design(input::with_parameter(text, file, path, v)); };
     return p;
   }
-  analysis::ForwardFlightResult solve() const {
-    const analysis::DesignPoint d = design();
-    return analysis::solve_forward_flight(d.structure, d.flight, options());
+  flight::ForwardFlightResult solve() const {
+    const flight::DesignPoint d = design();
+    return flight::solve_forward_flight(d.structure, d.flight, options());
   }
 };
 
@@ -92,7 +92,7 @@ FlightCase composite_two_cell() {
 // least 1e-2 of the largest of its group (an output that barely moves, as C_T held by the trim
 // does, is compared on the group's scale): the trim (controls, inflow, C_T, flapping, all
 // rad or coefficients of order 0.01-0.1), the hub loads, the objective.
-double relative_difference(const analysis::FlightOutputs& a, const analysis::FlightOutputs& b, bool print = false) {
+double relative_difference(const flight::FlightOutputs& a, const flight::FlightOutputs& b, bool print = false) {
   const Eigen::VectorXd x = a.vector(), y = b.vector();
   const int groups[][2] = {{0, 8}, {8, 20}, {20, 21}};
   double worst = 0.0;
@@ -101,17 +101,17 @@ double relative_difference(const analysis::FlightOutputs& a, const analysis::Fli
     for (int i = g[0]; i < g[1]; ++i) {
       const double d = std::abs(x(i) - y(i)) / std::max({std::abs(y(i)), 1e-2 * gmax, 1e-300});
       if (print)
-        std::printf("    %-18s %15.8e %15.8e  %.2e\n", analysis::FlightOutputs::names()[i].c_str(), x(i), y(i), d);
+        std::printf("    %-18s %15.8e %15.8e  %.2e\n", flight::FlightOutputs::names()[i].c_str(), x(i), y(i), d);
       worst = std::max(worst, d);
     }
   }
   return worst;
 }
 
-analysis::FlightSensitivity sensitivities(const analysis::ForwardFlightResult& base, const FlightCase& fc,
-                                          const std::vector<analysis::DesignParameter>& ps,
-                                          analysis::SensitivityMethod m) {
-  analysis::SensitivityOptions o;
+flight::FlightSensitivity sensitivities(const flight::ForwardFlightResult& base, const FlightCase& fc,
+                                          const std::vector<flight::DesignParameter>& ps,
+                                          flight::SensitivityMethod m) {
+  flight::SensitivityOptions o;
   o.method = m;
   o.flight = fc.options();
   // re-solves' step: 3 x the direct method's (the default is 10). The central differences'
@@ -119,7 +119,7 @@ analysis::FlightSensitivity sensitivities(const analysis::ForwardFlightResult& b
   // relative difference: 7.7e-4, 2.1e-4, 6.5e-5, 3.5e-5 at factors 20, 10, 5, 3); the re-solves
   // converge to their round-off floor, so the smaller step costs no accuracy.
   o.resolve_step_factor = 3.0;
-  return analysis::flight_sensitivities(base, ps, o);
+  return flight::flight_sensitivities(base, ps, o);
 }
 
 // The four methods on one design and its parameters: direct-fixed-basis against fixed-basis
@@ -128,17 +128,17 @@ analysis::FlightSensitivity sensitivities(const analysis::ForwardFlightResult& b
 // re-solves' tolerance; measured at most 3.5e-5, on a hub-load component 1000 x smaller than the
 // largest, against fixed-basis re-solves that converge slowly); the fixed basis against the
 // rebuilt one is reported and bounded (the fixed-basis approximation, docs/theory-sensitivities.md).
-void compare_methods(const FlightCase& fc, const std::vector<analysis::DesignParameter>& ps, double fixed_vs_rebuilt) {
-  const analysis::ForwardFlightResult base = fc.solve();
-  using M = analysis::SensitivityMethod;
+void compare_methods(const FlightCase& fc, const std::vector<flight::DesignParameter>& ps, double fixed_vs_rebuilt) {
+  const flight::ForwardFlightResult base = fc.solve();
+  using M = flight::SensitivityMethod;
   const auto direct = sensitivities(base, fc, ps, M::direct_fixed_basis);
   const auto direct_rebuilt = sensitivities(base, fc, ps, M::direct);
   const auto fixed = sensitivities(base, fc, ps, M::fixed_basis_fd);
   const auto rebuilt = sensitivities(base, fc, ps, M::rebuilt_basis_fd);
   for (std::size_t k = 0; k < ps.size(); ++k) {
     SCOPED_TRACE(ps[k].name);
-    const analysis::FlightOutputs& d = direct.parameters[k].derivative;
-    const analysis::FlightOutputs& dr = direct_rebuilt.parameters[k].derivative;
+    const flight::FlightOutputs& d = direct.parameters[k].derivative;
+    const flight::FlightOutputs& dr = direct_rebuilt.parameters[k].derivative;
     std::printf("  %s: direct-fixed-basis vs fixed-basis re-solves\n", ps[k].name.c_str());
     const double e_fixed = relative_difference(d, fixed.parameters[k].derivative, true);
     std::printf("  %s: direct vs rebuilt-basis re-solves\n", ps[k].name.c_str());
@@ -165,14 +165,14 @@ void compare_methods(const FlightCase& fc, const std::vector<analysis::DesignPar
 // The step's choice: steps 10 x smaller and larger change the direct derivative by less than 1e-4.
 TEST(FlightSensitivity, StiffnessOfAUniformBladeMatchesReSolves) {
   const FlightCase fc = soft_inplane();
-  const analysis::DesignParameter p = fc.parameter("blade.stations.0.properties.EI_flap");
+  const flight::DesignParameter p = fc.parameter("blade.stations.0.properties.EI_flap");
   compare_methods(fc, {p}, 0.3);
-  const analysis::ForwardFlightResult base = fc.solve();
-  const auto d = sensitivities(base, fc, {p}, analysis::SensitivityMethod::direct);
+  const flight::ForwardFlightResult base = fc.solve();
+  const auto d = sensitivities(base, fc, {p}, flight::SensitivityMethod::direct);
   for (double factor : {0.1, 10.0}) {
-    analysis::DesignParameter q = p;
-    q.step = factor * analysis::difference_step(p);
-    const auto other = sensitivities(base, fc, {q}, analysis::SensitivityMethod::direct);
+    flight::DesignParameter q = p;
+    q.step = factor * difference_step(p);
+    const auto other = sensitivities(base, fc, {q}, flight::SensitivityMethod::direct);
     EXPECT_LT(relative_difference(other.parameters[0].derivative, d.parameters[0].derivative), 1e-4) << factor;
   }
 }
@@ -192,10 +192,10 @@ TEST(FlightSensitivity, TipSweepAndPlyAngleOfACompositeBladeMatchReSolves) {
 TEST(FlightSensitivity, WindTunnelTrimHoldsItsTargetsExactly) {
   FlightCase fc = soft_inplane();
   fc.text = replaced(fc.text, "  trim: propulsive\n", "  trim: {wind_tunnel: {ct_over_sigma: 0.07, shaft_deg: -4}}\n");
-  const analysis::ForwardFlightResult base = fc.solve();
+  const flight::ForwardFlightResult base = fc.solve();
   const auto s = sensitivities(base, fc, {fc.parameter("flight.trim.wind_tunnel.ct_over_sigma")},
-                               analysis::SensitivityMethod::direct);
-  const analysis::FlightOutputs& d = s.parameters[0].derivative;
+                               flight::SensitivityMethod::direct);
+  const flight::FlightOutputs& d = s.parameters[0].derivative;
   EXPECT_NEAR(d.thrust_coefficient, base.rotor.solidity, 1e-7 * base.rotor.solidity);
   EXPECT_LT(std::abs(d.flap_1c), 1e-7);
   EXPECT_LT(std::abs(d.flap_1s), 1e-7);
@@ -224,17 +224,17 @@ flight:
 solution: {modes: 3, harmonics: 4}
 )";
   const FlightCase fc{text, "rigid_like.yaml"};
-  const analysis::ForwardFlightResult base = fc.solve();
-  const analysis::DesignParameter p = fc.parameter("flight.weight_coefficient");
-  const auto s = sensitivities(base, fc, {p}, analysis::SensitivityMethod::direct);
-  const analysis::FlightOutputs& d = s.parameters[0].derivative;
+  const flight::ForwardFlightResult base = fc.solve();
+  const flight::DesignParameter p = fc.parameter("flight.weight_coefficient");
+  const auto s = sensitivities(base, fc, {p}, flight::SensitivityMethod::direct);
+  const flight::FlightOutputs& d = s.parameters[0].derivative;
   // the rigid trim's inputs as solve_forward_flight makes them (untwisted blade)
-  analysis::RigidTrimInputs ri;
+  flight::RigidTrimInputs ri;
   ri.lift_slope = 2 * M_PI, ri.solidity = base.rotor.solidity, ri.lock_number = base.rotor.lock_number;
   const double h = 1e-6;
-  rotor::FlightCondition fp = base.condition, fm = base.condition;
+  flight::FlightCondition fp = base.condition, fm = base.condition;
   fp.helicopter.weight_coefficient += h, fm.helicopter.weight_coefficient -= h;
-  const double rigid = (analysis::rigid_trim(fp, ri).collective - analysis::rigid_trim(fm, ri).collective) / (2 * h);
+  const double rigid = (flight::rigid_trim(fp, ri).collective - flight::rigid_trim(fm, ri).collective) / (2 * h);
   std::printf("  d collective / d C_W: model %.5f, rigid trim %.5f rad (%.2f %%)\n", d.controls.collective, rigid,
               100 * (d.controls.collective / rigid - 1));
   EXPECT_NEAR(d.controls.collective, rigid, 0.01 * std::abs(rigid));
@@ -242,8 +242,8 @@ solution: {modes: 3, harmonics: 4}
   // rolled to balance the lateral force C_Y), differentiated: exact to round-off. C_Y is small
   // (the roll a fraction of a degree) and its derivative is left out: 1e-5 relative.
   const double a = base.controls.shaft_angle, da = d.controls.shaft_angle;
-  const double D = analysis::drag_coefficient(base.condition, a);
-  const double dD = (analysis::drag_coefficient(base.condition, a + 1e-7) - analysis::drag_coefficient(base.condition, a - 1e-7)) / 2e-7;
+  const double D = flight::drag_coefficient(base.condition, a);
+  const double dD = (flight::drag_coefficient(base.condition, a + 1e-7) - flight::drag_coefficient(base.condition, a - 1e-7)) / 2e-7;
   const double cy = base.hub.mean(1) / (base.hub.mean(2) / base.thrust_coefficient), Wa = 0.005 * std::cos(a);
   const double v = std::sqrt(Wa * Wa - cy * cy);
   const double dct = Wa / v * (std::cos(a) - 0.005 * std::sin(a) * da) + dD * da * std::sin(a) + D * std::cos(a) * da;

@@ -12,10 +12,10 @@
 #include <cstdio>
 
 #include "../rotor_support.hpp"
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
-#include "rota/core/dense_eigen.hpp"
 #include "rota/core/error.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/numerics/dense_eigen.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 using namespace rota;
 
@@ -23,17 +23,17 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-rotor::Controls forward_flight_controls() {
-  rotor::Controls u;
+flight::Controls forward_flight_controls() {
+  flight::Controls u;
   u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
   u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
   return u;
 }
 
 // The first-order matrix of the modal system at one azimuth, from its K, C, M.
-Eigen::MatrixXd first_order(rotor::ModalBlade& b, const rotor::Controls& u, double mu, double psi,
-                            const rotor::FourierSeries& y) {
-  const rotor::ModalEvaluation ev = b.evaluate(u, mu, psi, y.value(psi), y.rate(psi), y.acceleration(psi), true);
+Eigen::MatrixXd first_order(flight::ModalBlade& b, const flight::Controls& u, double mu, double psi,
+                            const flight::FourierSeries& y) {
+  const flight::ModalEvaluation ev = b.evaluate(u, mu, psi, y.value(psi), y.rate(psi), y.acceleration(psi), true);
   const int m = b.modes();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   A.topRightCorner(m, m).setIdentity();
@@ -61,23 +61,23 @@ Eigen::MatrixXd first_order(rotor::ModalBlade& b, const rotor::Controls& u, doub
 //    each basis label once.
 TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
   const beam::StructuralCase c = test::elastic_blade();
-  rotor::ModalBlade blade = test::modes_only_blade(c, 6);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(c, 6);
+  flight::Controls u;
   u.collective = 6.0 * kDeg, u.inflow = 0.04;
-  rotor::FourierSeries y(6, 2);
+  flight::FourierSeries y(6, 2);
   y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
   const Eigen::MatrixXd A = first_order(blade, u, 0.0, 0.0, y);
-  const NonsymmetricEigen exact = nonsymmetric_eigen(A);
+  const numerics::NonsymmetricEigen exact = numerics::nonsymmetric_eigen(A);
 
   for (int steps : {0}) {
-    analysis::FloquetOptions o;
+    flight::FloquetOptions o;
     o.steps_per_rev = steps;
-    const analysis::FloquetResult r = analysis::floquet_stability(blade, u, 0.0, y, o);
+    const flight::FloquetResult r = flight::floquet_stability(blade, u, 0.0, y, o);
     const int N = r.steps_per_rev;
     const double h = 2.0 * M_PI / N;
     EXPECT_LT((r.averaged_system - A).cwiseAbs().maxCoeff(), 1e-12 * A.cwiseAbs().maxCoeff());
     ASSERT_EQ(r.exponents.size(), 6u);  // six complex pairs: every mode oscillates in hover
-    for (const analysis::FloquetExponent& e : r.exponents) {
+    for (const flight::FloquetExponent& e : r.exponents) {
       // the eigenvalue of A this exponent belongs to: the closest one
       std::complex<double> lambda = exact.values(0);
       for (int k = 0; k < exact.values.size(); ++k)
@@ -94,7 +94,7 @@ TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
       EXPECT_EQ(e.label, blade.basis().labels[dominant]);
     }
     std::vector<std::string> named, basis = blade.basis().labels;
-    for (const analysis::FloquetExponent& e : r.exponents) named.push_back(e.label);
+    for (const flight::FloquetExponent& e : r.exponents) named.push_back(e.label);
     std::sort(named.begin(), named.end()), std::sort(basis.begin(), basis.end());
     EXPECT_EQ(named, basis);
     // the highest modes of the basis oscillate at several per rev: the shift was really needed
@@ -113,17 +113,17 @@ TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
 // per rev, aerodynamic damping), and the defect must fall as h^5 (x 32 per halving; >= 16 asked).
 TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
   const beam::StructuralCase c = test::elastic_blade();
-  rotor::ModalBlade blade = test::modes_only_blade(c, 5);
-  const rotor::Controls u = forward_flight_controls();
-  const rotor::FourierSeries y(5, 0);
-  const analysis::FloquetResult r = analysis::floquet_stability(blade, u, 0.3, y);
+  flight::ModalBlade blade = test::modes_only_blade(c, 5);
+  const flight::Controls u = forward_flight_controls();
+  const flight::FourierSeries y(5, 0);
+  const flight::FloquetResult r = flight::floquet_stability(blade, u, 0.3, y);
   std::printf("steps %d  sum of exponents %.12f  mean trace %.12f  difference %.3e\n", r.steps_per_rev,
               r.exponent_sum, r.mean_trace, r.exponent_sum - r.mean_trace);
   EXPECT_LT(r.mean_trace, 0.0);
   EXPECT_NEAR(r.exponent_sum, r.mean_trace, 3e-5);
-  analysis::FloquetOptions coarse;
+  flight::FloquetOptions coarse;
   coarse.steps_per_rev = r.steps_per_rev / 2;
-  const analysis::FloquetResult rc = analysis::floquet_stability(blade, u, 0.3, y, coarse);
+  const flight::FloquetResult rc = flight::floquet_stability(blade, u, 0.3, y, coarse);
   std::printf("steps %d: difference %.3e\n", rc.steps_per_rev, rc.exponent_sum - rc.mean_trace);
   EXPECT_GT(std::abs(rc.exponent_sum - rc.mean_trace), 16.0 * std::abs(r.exponent_sum - r.mean_trace));
   EXPECT_TRUE(r.stable());
@@ -153,11 +153,11 @@ TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
   for (double nu : {1.0, 1.2})
     for (double gamma : {4.0, 8.0}) {
       const beam::StructuralCase c = test::rigid_flapping_blade(nu, gamma, 0.05);
-      rotor::ModalBlade blade = test::modes_only_blade(c, 1);
+      flight::ModalBlade blade = test::modes_only_blade(c, 1);
       ASSERT_EQ(blade.basis().labels.front(), "1F");
       double hover_ratio = NAN;
       for (double mu : {0.0, 0.2, 0.4, 0.6}) {
-        const analysis::FloquetResult r = analysis::floquet_stability(blade, {}, mu, rotor::FourierSeries(1, 0));
+        const flight::FloquetResult r = flight::floquet_stability(blade, {}, mu, flight::FourierSeries(1, 0));
         ASSERT_GE(r.exponents.size(), 1u);
         ASSERT_LE(r.exponents.size(), 2u);
         double re = r.exponents.front().s.real();
@@ -167,7 +167,7 @@ TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
                                                               << gamma << " mu " << mu;
           for (const auto& e : r.exponents) EXPECT_NEAR(e.s.imag(), 1.0, 1e-12);
         }
-        const analysis::FloquetExponent& e = r.exponents.front();
+        const flight::FloquetExponent& e = r.exponents.front();
         const double classical = -gamma / 16.0, forward_flow = classical * (1.0 + std::pow(mu, 4) / 16.0);
         if (mu == 0.0) hover_ratio = re / forward_flow;
         std::printf("nu %.1f gamma %.0f mu %.1f: Re s %.6f  -gamma/16 %.6f (%+.3f %%)  reverse-flow formula %.6f "
@@ -193,28 +193,28 @@ TEST(FloquetClosedForm, RigidFlapRealPartIsMinusGammaOver16InForwardFlight) {
 // but for the reverse-flow kink. Both tables are printed (and in the report).
 TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
   const beam::StructuralCase c = test::elastic_blade();
-  rotor::ModalBlade blade = test::modes_only_blade(c, 5);
-  const rotor::Controls u = forward_flight_controls();
-  rotor::FourierSeries y(5, 1);
+  flight::ModalBlade blade = test::modes_only_blade(c, 5);
+  const flight::Controls u = forward_flight_controls();
+  flight::FourierSeries y(5, 1);
   y.coefficients(0, 0) = 0.02, y.coefficients(0, 1) = 0.004, y.coefficients(1, 2) = -0.003;
   auto run = [&](int steps, int samples) {
-    analysis::FloquetOptions o;
+    flight::FloquetOptions o;
     o.steps_per_rev = steps;
     o.coefficient_samples = samples;
-    return analysis::floquet_stability(blade, u, 0.3, y, o);
+    return flight::floquet_stability(blade, u, 0.3, y, o);
   };
-  auto exponent_error = [](const analysis::FloquetResult& a, const analysis::FloquetResult& b) {
+  auto exponent_error = [](const flight::FloquetResult& a, const flight::FloquetResult& b) {
     double ds = 0.0;
     for (std::size_t i = 0; i < a.exponents.size(); ++i) ds = std::max(ds, std::abs(a.exponents[i].s - b.exponents[i].s));
     return ds;
   };
-  const analysis::FloquetResult ref = run(1024, 0);
-  std::printf("automatic steps per rev: %d\n", analysis::automatic_steps_per_rev(first_order(blade, u, 0.3, 0.0, y)));
+  const flight::FloquetResult ref = run(1024, 0);
+  std::printf("automatic steps per rev: %d\n", flight::automatic_steps_per_rev(first_order(blade, u, 0.3, 0.0, y)));
   std::printf("%6s %12s %12s %8s\n", "steps", "|dPhi|/|Phi|", "max|ds|", "ratio");
   double previous = NAN;
   std::vector<double> errors;
   for (int steps : {32, 64, 128, 256, 512}) {
-    const analysis::FloquetResult r = run(steps, 0);
+    const flight::FloquetResult r = run(steps, 0);
     const double e = (r.monodromy - ref.monodromy).norm() / ref.monodromy.norm();
     std::printf("%6d %12.3e %12.3e %8.2f\n", steps, e, exponent_error(r, ref), previous / e);
     errors.push_back(e);
@@ -226,7 +226,7 @@ TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
   EXPECT_LT(errors.back(), 3e-5);
   std::printf("%8s %12s %12s\n", "samples", "|dPhi|/|Phi|", "max|ds|");
   for (int S : {12, 24, 36, 48, 72}) {
-    const analysis::FloquetResult r = run(1024, S);
+    const flight::FloquetResult r = run(1024, S);
     std::printf("%8d %12.3e %12.3e\n", S, (r.monodromy - ref.monodromy).norm() / ref.monodromy.norm(),
                 exponent_error(r, ref));
   }
@@ -234,9 +234,9 @@ TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
 
 // Non-finite input never returns exponents.
 TEST(FloquetErrors, NonFiniteResponseThrows) {
-  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 6.0, 0.05), 1);
-  rotor::FourierSeries y(1, 0);
+  flight::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 6.0, 0.05), 1);
+  flight::FourierSeries y(1, 0);
   y.coefficients(0, 0) = NAN;
-  EXPECT_THROW(analysis::floquet_stability(blade, {}, 0.3, y), ConvergenceError);
-  EXPECT_THROW(analysis::floquet_stability(blade, {}, 0.3, rotor::FourierSeries(2, 0)), std::invalid_argument);
+  EXPECT_THROW(flight::floquet_stability(blade, {}, 0.3, y), ConvergenceError);
+  EXPECT_THROW(flight::floquet_stability(blade, {}, 0.3, flight::FourierSeries(2, 0)), std::invalid_argument);
 }

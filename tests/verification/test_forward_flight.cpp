@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "../beam_support.hpp"
-#include "rota/analysis/forward_flight.hpp"
-#include "rota/analysis/hover_analysis.hpp"
-#include "rota/analysis/rigid_trim.hpp"
-#include "rota/analysis/trim_equations.hpp"
 #include "rota/core/error.hpp"
+#include "rota/flight/forward_flight.hpp"
+#include "rota/flight/rigid_trim.hpp"
+#include "rota/flight/trim_equations.hpp"
+#include "rota/hover/hover_analysis.hpp"
 
 using namespace rota;
 
@@ -37,16 +37,16 @@ beam::StructuralCase soft_inplane_blade() {
   return c;
 }
 
-rotor::FlightCondition propulsive(double mu) {
-  rotor::FlightCondition fc;
+flight::FlightCondition propulsive(double mu) {
+  flight::FlightCondition fc;
   fc.advance_ratio = mu;
   fc.helicopter.weight_coefficient = 0.005;
   fc.helicopter.flat_plate_area_ratio = 0.01;
   return fc;
 }
 
-analysis::ForwardFlightOptions small_basis(int modes = 6, int harmonics = 5) {
-  analysis::ForwardFlightOptions o;
+flight::ForwardFlightOptions small_basis(int modes = 6, int harmonics = 5) {
+  flight::ForwardFlightOptions o;
   o.basis.modes = modes;
   o.harmonics = harmonics;
   return o;
@@ -58,13 +58,13 @@ analysis::ForwardFlightOptions small_basis(int modes = 6, int harmonics = 5) {
 // the others cancel across the blades to round-off (1e-12 of the N_b/rev amplitude). The trim is
 // met: mean vertical force = weight, the hub moments about the c.g. (at the hub) vanish.
 TEST(ForwardFlight, HubLoadsOfIdenticalBladesHoldOnlyBladePassageHarmonics) {
-  const analysis::ForwardFlightResult r =
-      analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), small_basis());
+  const flight::ForwardFlightResult r =
+      flight::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), small_basis());
   const int nb = 4;
   double scale = 0.0;
   for (int k = 0; k < 6; ++k) scale = std::max(scale, r.hub.harmonic(nb).amplitude()(k) / (k < 3 ? r.force_scale : r.moment_scale));
   EXPECT_GT(scale, 1e-5);
-  for (const rotor::HubLoadHarmonic& h : r.hub.harmonics) {
+  for (const flight::HubLoadHarmonic& h : r.hub.harmonics) {
     if (h.harmonic % nb == 0) continue;
     for (int k = 0; k < 6; ++k)
       EXPECT_LT(h.amplitude()(k) / (k < 3 ? r.force_scale : r.moment_scale), 1e-12 * scale) << h.harmonic << " " << k;
@@ -75,7 +75,7 @@ TEST(ForwardFlight, HubLoadsOfIdenticalBladesHoldOnlyBladePassageHarmonics) {
   EXPECT_GT(std::abs(phi), 1e-3);  // the soft-in-plane rotor's lateral force tilts it by a fraction of a degree
   EXPECT_LT(std::abs(phi), 0.05);
   EXPECT_NEAR(r.thrust_coefficient,
-              0.005 * std::cos(a) * std::cos(phi) + analysis::drag_coefficient(propulsive(0.3), a) * std::sin(a), 1e-9);
+              0.005 * std::cos(a) * std::cos(phi) + flight::drag_coefficient(propulsive(0.3), a) * std::sin(a), 1e-9);
   EXPECT_LT(std::abs(r.hub.mean(3)), 1e-8 * r.moment_scale);
   EXPECT_LT(std::abs(r.hub.mean(4)), 1e-8 * r.moment_scale);
   // a forward flight trim of the literature's sense: forward shaft tilt, forward cyclic (theta_1s < 0)
@@ -91,14 +91,14 @@ TEST(ForwardFlight, HarmonicBalanceJacobianMatchesCentralDifferences) {
   c.blade.elements = 4;
   const beam::BladeModel model(c);
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.dofs());
-  rotor::ModalBlade blade(model, rotor::build_modal_basis(model, q0, {4, 0, 0.01}));
-  const rotor::ModalBasis& basis = blade.basis();
-  const analysis::HarmonicBalance hb(basis.size(), 3, 16, 4);
+  flight::ModalBlade blade(model, flight::build_modal_basis(model, q0, {4, 0, 0.01}));
+  const flight::ModalBasis& basis = blade.basis();
+  const flight::HarmonicBalance hb(basis.size(), 3, 16, 4);
   // modal amplitudes of a few cm; the axial dofs' of a tenth of a millimetre
   Eigen::VectorXd Y = Eigen::VectorXd::Random(hb.size()) * 0.05;
   for (int h = 0; h < 7; ++h) Y.segment(h * basis.size() + basis.mode_count, basis.size() - basis.mode_count) *= 2e-3;
-  const rotor::Controls u{8 * kDeg, 1 * kDeg, -4 * kDeg, 0.05, 0.04};
-  const analysis::HarmonicBalanceEvaluation ev = hb.evaluate(blade, u, 0.35, Y, true);
+  const flight::Controls u{8 * kDeg, 1 * kDeg, -4 * kDeg, 0.05, 0.04};
+  const flight::HarmonicBalanceEvaluation ev = hb.evaluate(blade, u, 0.35, Y, true);
   const double h = 1e-6;
   for (int j = 0; j < hb.size(); j += 3) {
     Eigen::VectorXd e = Eigen::VectorXd::Zero(hb.size());
@@ -106,7 +106,7 @@ TEST(ForwardFlight, HarmonicBalanceJacobianMatchesCentralDifferences) {
     const auto p = hb.evaluate(blade, u, 0.35, Y + e, false), m = hb.evaluate(blade, u, 0.35, Y - e, false);
     const Eigen::VectorXd fd = (p.residual - m.residual) / (2 * h);
     EXPECT_LT((ev.d_residual.col(j) - fd).cwiseAbs().maxCoeff(), 1e-6 * ev.d_residual.cwiseAbs().maxCoeff()) << j;
-    const rotor::Load6 fl = (p.mean_hub - m.mean_hub) / (2 * h);
+    const flight::Load6 fl = (p.mean_hub - m.mean_hub) / (2 * h);
     EXPECT_LT((ev.d_mean_hub.col(j) - fl).cwiseAbs().maxCoeff(), 1e-6 * ev.d_mean_hub.cwiseAbs().maxCoeff()) << j;
   }
 }
@@ -134,17 +134,17 @@ TEST(ForwardFlight, TrimmedThrustOfAStiffHingedBladeIsTheBladeElementThrust) {
   c.aero.air_density = 6.0 * Ib / (c.aero.airfoil.lift_slope * 0.3 * std::pow(5.0, 4));
   c.aero.reverse_flow = aero::ReverseFlow::none;
   for (double mu : {0.1, 0.2, 0.3}) {
-    rotor::FlightCondition fc;
+    flight::FlightCondition fc;
     fc.advance_ratio = mu;
-    fc.trim = rotor::TrimKind::wind_tunnel;
+    fc.trim = flight::TrimKind::wind_tunnel;
     fc.shaft_angle = 3.0 * kDeg;
     fc.ct_over_sigma = 0.06;
-    const analysis::ForwardFlightResult r = analysis::solve_forward_flight(c, fc, small_basis(3, 4));
-    const rotor::Controls& u = r.controls;
+    const flight::ForwardFlightResult r = flight::solve_forward_flight(c, fc, small_basis(3, 4));
+    const flight::Controls& u = r.controls;
     EXPECT_NEAR(r.ct_over_sigma, 0.06, 1e-9);
     EXPECT_NEAR(r.flap_1c, 0.0, 1e-9);
     EXPECT_NEAR(r.flap_1s, 0.0, 1e-9);
-    const double be = analysis::blade_element_ct_over_sigma(c.aero.airfoil.lift_slope, mu, u.collective, 0.0,
+    const double be = flight::blade_element_ct_over_sigma(c.aero.airfoil.lift_slope, mu, u.collective, 0.0,
                                                            u.cyclic_sin, u.inflow);
     EXPECT_NEAR(r.ct_over_sigma, be, 0.02 * be) << "mu " << mu;
   }
@@ -155,10 +155,10 @@ TEST(ForwardFlight, TrimmedThrustOfAStiffHingedBladeIsTheBladeElementThrust) {
 // from the reference state, the rigid-trim collective, to the trimmed one), with zero cyclic.
 TEST(ForwardFlight, HoverLimitReproducesTheHoverEquilibrium) {
   const beam::StructuralCase c = soft_inplane_blade();
-  const analysis::ForwardFlightResult r = analysis::solve_forward_flight(c, propulsive(0.0), small_basis(8, 3));
-  analysis::HoverOptions ho;
+  const flight::ForwardFlightResult r = flight::solve_forward_flight(c, propulsive(0.0), small_basis(8, 3));
+  hover::HoverOptions ho;
   ho.thrust_coefficient = 0.005;
-  const analysis::HoverResult h = analysis::solve_hover(c, ho);
+  const hover::HoverResult h = hover::solve_hover(c, ho);
   EXPECT_NEAR(r.controls.collective / kDeg, h.collective_deg, 0.02);
   EXPECT_NEAR(r.controls.inflow, h.inflow, 1e-9);
   EXPECT_NEAR(r.controls.cyclic_cos, 0.0, 1e-10);
@@ -169,23 +169,23 @@ TEST(ForwardFlight, HoverLimitReproducesTheHoverEquilibrium) {
 
 // A trim that the iteration limit does not allow is reported as not converged, never returned.
 TEST(ForwardFlight, NonConvergenceIsReported) {
-  analysis::ForwardFlightOptions o = small_basis();
+  flight::ForwardFlightOptions o = small_basis();
   o.max_iterations = 1;
   o.continuation = false;
-  EXPECT_THROW(analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), o), ConvergenceError);
+  EXPECT_THROW(flight::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), o), ConvergenceError);
 }
 
 // Robustness at high advance ratio: at mu = 0.5 the reverse-flow circle reaches half the radius
 // on the retreating side. The trim is found (no stall is modelled, so the collective only grows)
 // and met to the tolerance: the vertical balance with the roll angle, the moments about the c.g.
 TEST(ForwardFlight, HighAdvanceRatioWithLargeReverseFlowIsTrimmed) {
-  const analysis::ForwardFlightResult r3 = analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), small_basis());
-  const analysis::ForwardFlightResult r5 = analysis::solve_forward_flight(soft_inplane_blade(), propulsive(0.5), small_basis());
+  const flight::ForwardFlightResult r3 = flight::solve_forward_flight(soft_inplane_blade(), propulsive(0.3), small_basis());
+  const flight::ForwardFlightResult r5 = flight::solve_forward_flight(soft_inplane_blade(), propulsive(0.5), small_basis());
   EXPECT_LE(r5.residual_history.back(), 1e-9);
   EXPECT_LE(r5.trim_residual_history.back(), 1e-9);
   const double a = r5.controls.shaft_angle, cy = r5.hub.mean(1) / (r5.hub.mean(2) / r5.thrust_coefficient);
   EXPECT_NEAR(r5.thrust_coefficient,
-              std::sqrt(std::pow(0.005 * std::cos(a), 2) - cy * cy) + analysis::drag_coefficient(propulsive(0.5), a) * std::sin(a),
+              std::sqrt(std::pow(0.005 * std::cos(a), 2) - cy * cy) + flight::drag_coefficient(propulsive(0.5), a) * std::sin(a),
               1e-9);
   EXPECT_LT(std::abs(r5.hub.mean(3)), 1e-8 * r5.moment_scale);
   EXPECT_LT(std::abs(r5.hub.mean(4)), 1e-8 * r5.moment_scale);

@@ -9,12 +9,12 @@
 
 #include "../beam_support.hpp"
 #include "../example_blades.hpp"
-#include "rota/analysis/hover_analysis.hpp"
+#include "rota/hover/hover_analysis.hpp"
 
 using namespace rota;
-using analysis::EigenSolver;
-using analysis::StabilityOptions;
-using analysis::StabilityResult;
+using hover::EigenSolver;
+using hover::StabilityOptions;
+using hover::StabilityResult;
 
 namespace {
 
@@ -34,8 +34,8 @@ const beam::StructuralCase& composite_case() {
   return c;
 }
 
-analysis::HoverOptions at_collective(double deg) {
-  analysis::HoverOptions o;
+hover::HoverOptions at_collective(double deg) {
+  hover::HoverOptions o;
   o.collective_deg = deg;
   return o;
 }
@@ -106,9 +106,9 @@ beam::StructuralCase hinged_blade_without_offset() {
   return c;
 }
 
-analysis::HoverOptions unloaded() {
-  analysis::HoverOptions o = at_collective(0.0);
-  o.inflow = analysis::InflowModel::prescribed;
+hover::HoverOptions unloaded() {
+  hover::HoverOptions o = at_collective(0.0);
+  o.inflow = hover::InflowModel::prescribed;
   o.prescribed_inflow = 0.0;
   return o;
 }
@@ -118,16 +118,16 @@ analysis::HoverOptions unloaded() {
 // The benchmark blade (156 dofs, axial kept): the default returns every eigenvalue up to 1.25 |s|
 // of the 6th mode, and the automatic choice is Arnoldi at this size.
 TEST(FullStabilityArnoldi, LowestEigenvaluesOfTheCompositeBladeAsTheDenseSolve) {
-  const auto dense = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense));
-  const auto arnoldi = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi));
-  ASSERT_GT(dense.stability.basis, analysis::kArnoldiDofs);
+  const auto dense = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense));
+  const auto arnoldi = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi));
+  ASSERT_GT(dense.stability.basis, hover::kArnoldiDofs);
   expect_prefix_of_dense(arnoldi.stability, dense.stability);
   EXPECT_EQ(arnoldi.stability.shift, 0.0);  // K is regular: the shift at the origin
   EXPECT_EQ(arnoldi.stability.eigenvalues.size(), count_below(dense.stability, default_limit(dense.stability)));
   EXPECT_GE(arnoldi.stability.eigenvalues.size(), 6u);
   EXPECT_EQ(arnoldi.stability.stable(), dense.stability.stable());
 
-  const auto automatic = analysis::hover_analysis(composite_case(), at_collective(8.0), StabilityOptions{});
+  const auto automatic = hover::hover_analysis(composite_case(), at_collective(8.0), StabilityOptions{});
   EXPECT_EQ(automatic.stability.solver, "arnoldi");
   EXPECT_EQ(automatic.stability.eigenvalues.size(), arnoldi.stability.eigenvalues.size());
 }
@@ -135,15 +135,15 @@ TEST(FullStabilityArnoldi, LowestEigenvaluesOfTheCompositeBladeAsTheDenseSolve) 
 // A count and a frequency limit, on the axial dofs condensed (the reduced pencil is not symmetric).
 TEST(FullStabilityArnoldi, CountAndFrequencyLimitsWithTheAxialDofsSubstituted) {
   StabilityOptions so;
-  so.axial = analysis::AxialTreatment::substitution;
-  const auto dense = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense, so));
+  so.axial = hover::AxialTreatment::substitution;
+  const auto dense = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense, so));
   so.eigenvalues = 30;
-  const auto count = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi, so));
+  const auto count = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi, so));
   expect_prefix_of_dense(count.stability, dense.stability);
   EXPECT_GE(count.stability.eigenvalues.size(), 30u);
   so.eigenvalues = 0;
   so.max_frequency = 40.0;  // per rev
-  const auto band = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi, so));
+  const auto band = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::arnoldi, so));
   expect_prefix_of_dense(band.stability, dense.stability);
   EXPECT_EQ(band.stability.eigenvalues.size(), count_below(dense.stability, 40.0));
   EXPECT_GT(band.stability.eigenvalues.size(), 12u);
@@ -153,9 +153,9 @@ TEST(FullStabilityArnoldi, CountAndFrequencyLimitsWithTheAxialDofsSubstituted) {
 // and the zero eigenvalue is among those returned.
 TEST(FullStabilityArnoldi, HingedBladeWithoutRootOffsetHasAZeroLagEigenvalue) {
   const beam::StructuralCase c = hinged_blade_without_offset();
-  const auto dense = analysis::hover_analysis(c, unloaded(), solved_by(EigenSolver::dense));
-  const auto arnoldi = analysis::hover_analysis(c, unloaded(), solved_by(EigenSolver::arnoldi));
-  ASSERT_GT(dense.stability.basis, analysis::kArnoldiDofs);
+  const auto dense = hover::hover_analysis(c, unloaded(), solved_by(EigenSolver::dense));
+  const auto arnoldi = hover::hover_analysis(c, unloaded(), solved_by(EigenSolver::arnoldi));
+  ASSERT_GT(dense.stability.basis, hover::kArnoldiDofs);
   expect_prefix_of_dense(arnoldi.stability, dense.stability);
   EXPECT_GT(arnoldi.stability.shift, 0.0);
   const auto& low = arnoldi.stability.eigenvalues.front();
@@ -168,10 +168,10 @@ TEST(FullStabilityArnoldi, HingedBladeWithoutRootOffsetHasAZeroLagEigenvalue) {
 
 // No convergence (no restart allowed): every eigenvalue by the dense solve, said so in the result.
 TEST(FullStabilityArnoldi, FallsBackToTheDenseSolveWhenArnoldiDoesNotConverge) {
-  const auto dense = analysis::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense));
+  const auto dense = hover::hover_analysis(composite_case(), at_collective(8.0), solved_by(EigenSolver::dense));
   StabilityOptions so = solved_by(EigenSolver::arnoldi);
   so.arnoldi_restarts = 0;
-  const auto fallback = analysis::hover_analysis(composite_case(), at_collective(8.0), so);
+  const auto fallback = hover::hover_analysis(composite_case(), at_collective(8.0), so);
   EXPECT_EQ(fallback.stability.solver, "dense");
   EXPECT_NE(fallback.stability.fallback.find("did not converge"), std::string::npos) << fallback.stability.fallback;
   EXPECT_TRUE(std::isinf(fallback.stability.complete_below));

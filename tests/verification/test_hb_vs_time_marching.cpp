@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "../beam_support.hpp"
-#include "rota/analysis/forward_flight.hpp"
-#include "rota/analysis/time_marching.hpp"
+#include "rota/flight/forward_flight.hpp"
+#include "rota/flight/time_marching.hpp"
 
 using namespace rota;
 
@@ -37,38 +37,38 @@ beam::StructuralCase soft_inplane_blade() {
 
 TEST(HarmonicBalanceVsTimeMarching, SamePeriodicResponseAtTheTrimmedControls) {
   const beam::StructuralCase c = soft_inplane_blade();
-  rotor::FlightCondition fc;
+  flight::FlightCondition fc;
   fc.advance_ratio = 0.3;
-  analysis::ForwardFlightOptions o;
+  flight::ForwardFlightOptions o;
   o.basis.modes = 5;  // and the axial dofs as coordinates (the default)
   o.basis.structural_damping = 0.02;
   o.harmonics = 10;
-  const analysis::ForwardFlightResult hb = analysis::solve_forward_flight(c, fc, o);
+  const flight::ForwardFlightResult hb = flight::solve_forward_flight(c, fc, o);
 
-  analysis::TimeMarchingOptions to;
+  flight::TimeMarchingOptions to;
   to.harmonics = o.harmonics;
   to.load_samples = hb.azimuths;
   to.tolerance = 1e-7;
-  to.scheme = analysis::TimeScheme::newmark;  // implicit: the axial dofs' frequencies are 100s per rev
+  to.scheme = flight::TimeScheme::newmark;  // implicit: the axial dofs' frequencies are 100s per rev
   to.steps_per_rev = 252;
-  rotor::ModalBlade blade = *hb.blade;
-  const analysis::TimeMarchingResult tm =
-      analysis::march_to_periodic(blade, hb.controls, fc.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
-  const rotor::HubLoads hub = rotor::hub_loads(tm.root, 4, 8);
+  flight::ModalBlade blade = *hb.blade;
+  const flight::TimeMarchingResult tm =
+      flight::march_to_periodic(blade, hb.controls, fc.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
+  const flight::HubLoads hub = flight::hub_loads(tm.root, 4, 8);
 
   // the trim's mean thrust (the trim variables are those of the balance; their equations are met
   // by the marched loads to this)
   EXPECT_NEAR(hub.mean(2), hb.hub.mean(2), 1e-3 * hb.hub.mean(2));
-  const rotor::Load6 a_hb = hb.hub.harmonic(4).amplitude(), a_tm = hub.harmonic(4).amplitude();
+  const flight::Load6 a_hb = hb.hub.harmonic(4).amplitude(), a_tm = hub.harmonic(4).amplitude();
   for (int k = 0; k < 6; ++k) {
-    const rotor::Load6 d = hb.hub.harmonic(4).cosine - hub.harmonic(4).cosine;
-    const rotor::Load6 e = hb.hub.harmonic(4).sine - hub.harmonic(4).sine;
+    const flight::Load6 d = hb.hub.harmonic(4).cosine - hub.harmonic(4).cosine;
+    const flight::Load6 e = hb.hub.harmonic(4).sine - hub.harmonic(4).sine;
     EXPECT_LT(std::hypot(d(k), e(k)), 0.02 * a_tm(k)) << "4/rev hub load " << k << ": " << a_hb(k) << " vs " << a_tm(k);
   }
   // tip response against azimuth
   for (int field = 0; field < 3; ++field) {
     double lo = 1e300, hi = -1e300, err = 0.0;
-    for (const analysis::TipSample& t : hb.tip) {
+    for (const flight::TipSample& t : hb.tip) {
       const beam::NodeDeflection d = blade.model().deflections(blade.physical(tm.response.value(t.psi))).back();
       const double v_hb = field == 0 ? t.lag : field == 1 ? t.flap : t.twist;
       const double v_tm = field == 0 ? d.u2 : field == 1 ? d.u3 : d.twist;
@@ -91,23 +91,23 @@ TEST(HarmonicBalanceVsTimeMarching, SamePeriodicResponseAtTheTrimmedControls) {
 TEST(HarmonicBalanceVsTimeMarching, ShootingReachesThePeriodicResponseOfALightlyDampedBlade) {
   beam::StructuralCase c = soft_inplane_blade();
   c.blade.elements = 10;
-  rotor::FlightCondition fc;
+  flight::FlightCondition fc;
   fc.advance_ratio = 0.3;
-  analysis::ForwardFlightOptions o;
+  flight::ForwardFlightOptions o;
   o.basis.modes = 8;
   o.harmonics = 6;
-  const analysis::ForwardFlightResult hb = analysis::solve_forward_flight(c, fc, o);
+  const flight::ForwardFlightResult hb = flight::solve_forward_flight(c, fc, o);
 
-  analysis::TimeMarchingOptions to;
+  flight::TimeMarchingOptions to;
   to.harmonics = o.harmonics;
   to.load_samples = hb.azimuths;
   to.tolerance = 1e-9;
-  to.scheme = analysis::TimeScheme::newmark;
+  to.scheme = flight::TimeScheme::newmark;
   to.steps_per_rev = 252;
-  ASSERT_EQ(to.solver, analysis::PeriodicSolver::shooting);  // the default
-  rotor::ModalBlade blade = *hb.blade;
-  const analysis::TimeMarchingResult tm =
-      analysis::march_to_periodic(blade, hb.controls, fc.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
+  ASSERT_EQ(to.solver, flight::PeriodicSolver::shooting);  // the default
+  flight::ModalBlade blade = *hb.blade;
+  const flight::TimeMarchingResult tm =
+      flight::march_to_periodic(blade, hb.controls, fc.advance_ratio, Eigen::VectorXd::Zero(blade.modes()), to);
   std::printf("shooting: %d Newton steps, %d revolutions, periodicity by step:", tm.shooting_iterations,
               tm.revolutions);
   for (double e : tm.history) std::printf(" %.2e", e);
@@ -116,11 +116,11 @@ TEST(HarmonicBalanceVsTimeMarching, ShootingReachesThePeriodicResponseOfALightly
   EXPECT_LE(tm.revolutions, 8);
   ASSERT_GE(tm.history.size(), 3u);
   for (std::size_t k = 2; k < tm.history.size(); ++k) EXPECT_LT(tm.history[k], 1e-2 * tm.history[k - 1]) << k;
-  const rotor::HubLoads hub = rotor::hub_loads(tm.root, 4, 8);
-  const rotor::Load6 a_tm = hub.harmonic(4).amplitude();
+  const flight::HubLoads hub = flight::hub_loads(tm.root, 4, 8);
+  const flight::Load6 a_tm = hub.harmonic(4).amplitude();
   for (int k = 0; k < 6; ++k) {
-    const rotor::Load6 d = hb.hub.harmonic(4).cosine - hub.harmonic(4).cosine;
-    const rotor::Load6 e = hb.hub.harmonic(4).sine - hub.harmonic(4).sine;
+    const flight::Load6 d = hb.hub.harmonic(4).cosine - hub.harmonic(4).cosine;
+    const flight::Load6 e = hb.hub.harmonic(4).sine - hub.harmonic(4).sine;
     EXPECT_LT(std::hypot(d(k), e(k)), 0.02 * a_tm(k)) << "4/rev hub load " << k;
   }
 }

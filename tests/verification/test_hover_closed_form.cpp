@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "../rotor_support.hpp"
-#include "rota/analysis/hover_analysis.hpp"
 #include "rota/beam/blade_model.hpp"
+#include "rota/hover/hover_analysis.hpp"
 
 using namespace rota;
 
@@ -18,8 +18,8 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kRadius = test::kRigidBladeRadius, kMass = test::kRigidBladeMass;
 
 
-analysis::HoverOptions at_collective(double deg) {
-  analysis::HoverOptions o;
+hover::HoverOptions at_collective(double deg) {
+  hover::HoverOptions o;
   o.collective_deg = deg;
   return o;
 }
@@ -34,12 +34,12 @@ TEST(HoverClosedForm, RigidFlapEigenvalueOnASpringRestrainedHinge) {
   for (double nu : {1.0, 1.1, 1.2})
     for (double gamma : {4.0, 8.0}) {
       const beam::StructuralCase c = test::rigid_flapping_blade(nu, gamma, 0.05, true, 0.01);
-      for (auto method : {analysis::StabilityMethod::full, analysis::StabilityMethod::modal}) {
-        analysis::StabilityOptions so;
+      for (auto method : {hover::StabilityMethod::full, hover::StabilityMethod::modal}) {
+        hover::StabilityOptions so;
         so.method = method;
-        const analysis::HoverAnalysis h = analysis::hover_analysis(c, at_collective(0.0), so);
+        const hover::HoverAnalysis h = hover::hover_analysis(c, at_collective(0.0), so);
         EXPECT_NEAR(h.equilibrium.rotor.lock_number, gamma, 1e-9 * gamma);
-        const analysis::Eigenvalue& f = h.stability.eigenvalues.front();
+        const hover::Eigenvalue& f = h.stability.eigenvalues.front();
         EXPECT_EQ(f.label, "1F");
         const double re = -gamma / 16.0, im = std::sqrt(nu * nu - re * re);
         EXPECT_NEAR(f.s.real(), re, 0.01 * std::abs(re)) << "nu " << nu << " gamma " << gamma;
@@ -88,7 +88,7 @@ TEST(HoverClosedForm, ThrustOfAStiffUntwistedBladeWithMomentumInflow) {
   beam::StructuralCase c = test::rigid_flapping_blade(1.1, 6.0);
   c.blade.root = {};  // hingeless
   for (double deg : {3.0, 6.0, 10.0}) {
-    const analysis::HoverResult h = analysis::solve_hover(c, at_collective(deg));
+    const hover::HoverResult h = hover::solve_hover(c, at_collective(deg));
     const double a = c.aero.airfoil.lift_slope;
     EXPECT_NEAR(h.inflow, std::sqrt(h.thrust_coefficient / 2.0), 1e-10);  // momentum theory, solved exactly
     const double blade_element = (a / 2.0) * (deg * kDeg / 3.0 - h.inflow / 2.0);
@@ -101,9 +101,9 @@ TEST(HoverClosedForm, ThrustOfAStiffUntwistedBladeWithMomentumInflow) {
 TEST(HoverClosedForm, CollectiveTrimmedToAThrustCoefficient) {
   beam::StructuralCase c = test::rigid_flapping_blade(1.1, 6.0);
   c.blade.root = {};
-  analysis::HoverOptions o;
+  hover::HoverOptions o;
   o.ct_over_sigma = 0.08;
-  const analysis::HoverResult h = analysis::solve_hover(c, o);
+  const hover::HoverResult h = hover::solve_hover(c, o);
   EXPECT_NEAR(h.ct_over_sigma, 0.08, 1e-10);
   const double theta = 3.0 * (2.0 * 0.08 / c.aero.airfoil.lift_slope + h.inflow / 2.0) / kDeg;
   EXPECT_NEAR(h.collective_deg, theta, 0.01 * theta);
@@ -123,24 +123,24 @@ TEST(HoverClosedForm, ModalEigenvaluesConvergeToTheFullSystem) {
   c.aero.enabled = true;
   c.aero.airfoil.semichord = 0.15;
   c.aero.air_density = 1.225;
-  const analysis::HoverResult h = analysis::solve_hover(c, at_collective(8.0));
-  auto solve = [&](analysis::StabilityMethod method, int modes, int axial_modes, analysis::AxialTreatment axial) {
-    analysis::StabilityOptions so;
+  const hover::HoverResult h = hover::solve_hover(c, at_collective(8.0));
+  auto solve = [&](hover::StabilityMethod method, int modes, int axial_modes, hover::AxialTreatment axial) {
+    hover::StabilityOptions so;
     so.method = method;
     so.modes = modes;
     so.axial_modes = axial_modes;
     so.axial = axial;
-    return analysis::aeroelastic_stability(*h.model, h.equilibrium.q, so);
+    return hover::aeroelastic_stability(*h.model, h.equilibrium.q, so);
   };
-  using analysis::AxialTreatment;
-  using analysis::StabilityMethod;
-  const analysis::StabilityResult ref = solve(StabilityMethod::full, 0, 0, AxialTreatment::kept);
-  auto find = [](const analysis::StabilityResult& s, const std::string& label) {
+  using hover::AxialTreatment;
+  using hover::StabilityMethod;
+  const hover::StabilityResult ref = solve(StabilityMethod::full, 0, 0, AxialTreatment::kept);
+  auto find = [](const hover::StabilityResult& s, const std::string& label) {
     for (const auto& e : s.eigenvalues)
       if (e.label == label) return e.s;
     return std::complex<double>(NAN, NAN);  // not in a small basis: an infinite error
   };
-  auto error = [&](const analysis::StabilityResult& r, const std::string& label) {
+  auto error = [&](const hover::StabilityResult& r, const std::string& label) {
     const std::complex<double> a = find(r, label), b = find(ref, label);
     return std::isnan(a.real()) ? INFINITY : std::abs(a - b) / std::abs(b);
   };
@@ -167,7 +167,7 @@ TEST(HoverClosedForm, NegativelyDampedModeIsReportedUnstable) {
   beam::StructuralCase c = test::rigid_flapping_blade(1.1, gamma, 0.15, false, 0.0);
   const double Ib = kMass * std::pow(kRadius, 3) / 3.0, Om = c.rotor.omega();
   c.blade.root.flap_hinge->damper = -2.0 * gamma / 8.0 * Ib * Om;
-  const analysis::HoverAnalysis h = analysis::hover_analysis(c, at_collective(0.0), {});
+  const hover::HoverAnalysis h = hover::hover_analysis(c, at_collective(0.0), {});
   EXPECT_FALSE(h.stability.stable());
   EXPECT_EQ(h.stability.eigenvalues.front().label, "1F");
   EXPECT_NEAR(h.stability.eigenvalues.front().s.real(), gamma / 16.0, 1e-3 * gamma / 16.0);
@@ -184,12 +184,12 @@ TEST(HoverClosedForm, PrescribedInflowAtTheMomentumValueReproducesTheCoupledEqui
   c.aero.enabled = true;
   c.aero.airfoil.semichord = 0.15;
   c.aero.air_density = 1.225;
-  const analysis::HoverResult coupled = analysis::solve_hover(c, at_collective(8.0));
+  const hover::HoverResult coupled = hover::solve_hover(c, at_collective(8.0));
   EXPECT_NEAR(2.0 * coupled.inflow * coupled.inflow, coupled.thrust_coefficient, 1e-12);
-  analysis::HoverOptions o = at_collective(8.0);
-  o.inflow = analysis::InflowModel::prescribed;
+  hover::HoverOptions o = at_collective(8.0);
+  o.inflow = hover::InflowModel::prescribed;
   o.prescribed_inflow = coupled.inflow;
-  const analysis::HoverResult prescribed = analysis::solve_hover(c, o);
+  const hover::HoverResult prescribed = hover::solve_hover(c, o);
   EXPECT_DOUBLE_EQ(prescribed.inflow, coupled.inflow);
   EXPECT_NEAR(prescribed.thrust_coefficient, coupled.thrust_coefficient, 1e-7 * coupled.thrust_coefficient);
   EXPECT_NEAR(prescribed.equilibrium.tip.u3, coupled.equilibrium.tip.u3, 1e-7 * std::abs(coupled.equilibrium.tip.u3));

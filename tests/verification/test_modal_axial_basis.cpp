@@ -10,34 +10,34 @@
 #include <string>
 
 #include "../example_blades.hpp"
-#include "rota/analysis/aeroelastic_stability.hpp"
-#include "rota/analysis/hover_equilibrium.hpp"
 #include "rota/core/error.hpp"
+#include "rota/hover/aeroelastic_stability.hpp"
+#include "rota/hover/hover_equilibrium.hpp"
 
 namespace {
 
 using namespace rota;
 
-const analysis::HoverResult& composite_hover() {
-  static const analysis::HoverResult h = [] {
+const hover::HoverResult& composite_hover() {
+  static const hover::HoverResult h = [] {
     const beam::StructuralCase c = test::example_composite_blade("composite_blade_single_cell.yaml", 10, 20.0);
-    analysis::HoverOptions o;
+    hover::HoverOptions o;
     o.collective_deg = 8.0;
-    return analysis::solve_hover(c, o);
+    return hover::solve_hover(c, o);
   }();
   return h;
 }
 
-analysis::StabilityResult modal(int modes, int axial_modes) {
-  const analysis::HoverResult& h = composite_hover();
-  analysis::StabilityOptions so;
-  so.method = analysis::StabilityMethod::modal;
+hover::StabilityResult modal(int modes, int axial_modes) {
+  const hover::HoverResult& h = composite_hover();
+  hover::StabilityOptions so;
+  so.method = hover::StabilityMethod::modal;
   so.modes = modes;
   so.axial_modes = axial_modes;
-  return analysis::aeroelastic_stability(*h.model, h.equilibrium.q, so);
+  return hover::aeroelastic_stability(*h.model, h.equilibrium.q, so);
 }
 
-std::complex<double> eigenvalue(const analysis::StabilityResult& r, const std::string& label) {
+std::complex<double> eigenvalue(const hover::StabilityResult& r, const std::string& label) {
   for (const auto& e : r.eigenvalues)
     if (e.label == label) return e.s;
   return {NAN, NAN};
@@ -50,9 +50,9 @@ std::complex<double> eigenvalue(const analysis::StabilityResult& r, const std::s
 // axial mode carries the lag mode's Coriolis coupling with the axial motion, which the quasi-static
 // substitution of the axial dofs otherwise represents; neither is closer in general).
 TEST(ModalAxialBasis, TheFirstAxialModeIsFoundFarUpTheSpectrum) {
-  const analysis::HoverResult& h = composite_hover();
-  const analysis::StabilityResult full = analysis::aeroelastic_stability(*h.model, h.equilibrium.q, {});
-  const analysis::StabilityResult m6 = modal(6, 0), m6a = modal(6, 1);
+  const hover::HoverResult& h = composite_hover();
+  const hover::StabilityResult full = hover::aeroelastic_stability(*h.model, h.equilibrium.q, {});
+  const hover::StabilityResult m6 = modal(6, 0), m6a = modal(6, 1);
   EXPECT_EQ(m6.basis, 6);
   ASSERT_EQ(m6a.basis, 7);
   // the axial eigenvalue of the modal system: tens per rev, mostly axial kinetic energy

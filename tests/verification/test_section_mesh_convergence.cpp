@@ -11,14 +11,14 @@
 #include <cmath>
 
 #include "../test_support.hpp"
-#include "rota/io/case_file.hpp"
+#include "rota/input/case_file.hpp"
 
 using namespace rota;
 using namespace rota::section;
 
 namespace {
 std::vector<Matrix6> refine(int order, int levels) {
-  const io::Case c = io::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
+  const input::Case c = input::load_case(std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml");
   std::vector<Matrix6> out;
   for (int level = 0; level < levels; ++level) {
     SectionSpec spec = c.sections.at(0);

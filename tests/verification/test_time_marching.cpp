@@ -9,10 +9,10 @@
 #include <cstdio>
 
 #include "../rotor_support.hpp"
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/static_equilibrium.hpp"
-#include "rota/analysis/time_marching.hpp"
 #include "rota/core/error.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/flight/time_marching.hpp"
+#include "rota/structure/static_equilibrium.hpp"
 
 using namespace rota;
 
@@ -31,13 +31,13 @@ double inf_norm(const Eigen::VectorXd& x) { return x.cwiseAbs().maxCoeff(); }
 // amplification of a lightly damped transient between x and f), the harmonics vanish (1e-7 of
 // the mean), and the mean is the modal equilibrium found by Newton on f(y, 0, 0) = 0 (1e-7).
 TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
-  rotor::ModalBlade blade = test::modes_only_blade(test::elastic_blade(), 4, 0.05);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(test::elastic_blade(), 4, 0.05);
+  flight::Controls u;
   u.collective = 8.0 * kDeg, u.inflow = 0.05;
-  analysis::TimeMarchingOptions o;
+  flight::TimeMarchingOptions o;
   o.tolerance = 1e-9;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
-  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.0, zero, o);
+  const flight::TimeMarchingResult r = flight::march_to_periodic(blade, u, 0.0, zero, o);
   std::printf("hover: %d revolutions, %d steps/rev, %d evaluations (%d with M), periodicity %.2e\n", r.revolutions,
               r.steps_per_rev, r.evaluations, r.mass_updates, r.periodicity_error);
   EXPECT_LE(r.periodicity_error, o.tolerance);
@@ -54,7 +54,7 @@ TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
             1e-7 * inf_norm(mean));
   Eigen::VectorXd y = zero;  // Newton on the static modal equations
   for (int it = 0; it < 20; ++it) {
-    const rotor::ModalEvaluation ev = blade.evaluate(u, 0.0, 0.0, y, zero, zero, true);
+    const flight::ModalEvaluation ev = blade.evaluate(u, 0.0, 0.0, y, zero, zero, true);
     y -= ev.K.lu().solve(ev.f);
   }
   EXPECT_LT(inf_norm(mean - y), 1e-7 * inf_norm(y));
@@ -73,14 +73,14 @@ TEST(TimeMarching, HoverReachesTheConstantModalEquilibrium) {
 //    round-off (1e-10 of the mean thrust), while the 4/rev is well above it.
 TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
   const beam::StructuralCase c = test::elastic_blade();
-  rotor::ModalBlade blade = test::modes_only_blade(c, 5, 0.05);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(c, 5, 0.05);
+  flight::Controls u;
   u.collective = 8.0 * kDeg, u.cyclic_cos = 1.5 * kDeg, u.cyclic_sin = -4.0 * kDeg;
   u.shaft_angle = -3.0 * kDeg, u.inflow = 0.03;
-  analysis::TimeMarchingOptions o;
+  flight::TimeMarchingOptions o;
   o.harmonics = 10;
   o.load_samples = 24;
-  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(5), o);
+  const flight::TimeMarchingResult r = flight::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(5), o);
   std::printf("mu 0.3: %d revolutions, %d steps/rev, %d evaluations (%d with M), periodicity %.2e\n", r.revolutions,
               r.steps_per_rev, r.evaluations, r.mass_updates, r.periodicity_error);
   EXPECT_LE(r.periodicity_error, o.tolerance);
@@ -93,22 +93,24 @@ TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
   for (const auto& L : r.root) root_scale = std::max(root_scale, L.cwiseAbs().maxCoeff());
   std::vector<double> residual;
   for (int harmonics : {10, 20, 40}) {
-    const rotor::FourierSeries y = rotor::FourierSeries::fit(r.samples, harmonics);
+    const flight::FourierSeries y = flight::FourierSeries::fit(r.samples, harmonics);
     double f_max = 0.0, root_max = 0.0;
     for (int i = 0; i < 24; ++i) {
       const double psi = 2.0 * M_PI * i / 24.0;
-      const rotor::ModalEvaluation ev = blade.evaluate(u, 0.3, psi, y.value(psi), y.rate(psi), y.acceleration(psi), false);
+      const flight::ModalEvaluation ev = blade.evaluate(u, 0.3, psi, y.value(psi), y.rate(psi), y.acceleration(psi), false);
       f_max = std::max(f_max, inf_norm(ev.f));
       root_max = std::max(root_max, (ev.root - r.root[i]).cwiseAbs().maxCoeff());
     }
     std::printf("  %2d harmonics: max |f| / load %.2e, max root-load difference / max root load %.2e\n", harmonics,
                 f_max / load, root_max / root_scale);
     residual.push_back(f_max / load);
-    if (harmonics == 40) EXPECT_LT(root_max, 2e-5 * root_scale);
+    if (harmonics == 40) {
+      EXPECT_LT(root_max, 2e-5 * root_scale);
+    }
   }
   EXPECT_LT(residual.back(), 0.1 * residual.front());
   EXPECT_LT(residual.back(), 2e-3);
-  const rotor::HubLoads hub = rotor::hub_loads(r.root, 4, 11);
+  const flight::HubLoads hub = flight::hub_loads(r.root, 4, 11);
   const double thrust = std::abs(hub.mean(2));
   EXPECT_GT(thrust, 0.0);
   for (int n = 1; n <= 11; ++n) {
@@ -134,18 +136,18 @@ TEST(TimeMarching, ForwardFlightResponseIsPeriodicWithNbPerRevHubLoads) {
 // tension: the linearized flap frequency about this response is 4.07 /rev, not ~1.07. Both
 // modules see the same equations, so the check stands; the physics wants the axial dofs.
 TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
-  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
+  flight::Controls u;
   u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
-  analysis::TimeMarchingOptions o;
-  o.solver = analysis::PeriodicSolver::march;  // the transient is what is checked
+  flight::TimeMarchingOptions o;
+  o.solver = flight::PeriodicSolver::march;  // the transient is what is checked
   o.steps_per_rev = 96;
   o.harmonics = 12;
   o.tolerance = 1e-11;
-  const analysis::TimeMarchingResult r = analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
-  analysis::FloquetOptions fo;
+  const flight::TimeMarchingResult r = flight::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
+  flight::FloquetOptions fo;
   fo.steps_per_rev = r.steps_per_rev;
-  const analysis::FloquetResult f = analysis::floquet_stability(blade, u, 0.3, r.response, fo);
+  const flight::FloquetResult f = flight::floquet_stability(blade, u, 0.3, r.response, fo);
   std::printf("flap: %d revolutions, Floquet s = %.6f%+.6fi, |Lambda| = %.5f\n", r.revolutions, f.exponents[0].s.real(),
               f.exponents[0].s.imag(), std::abs(f.exponents[0].multiplier));
   int checked = 0;
@@ -164,14 +166,14 @@ TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
 // Not periodic within the revolutions allowed: an error with the first, best and last periodicity
 // error, never a result.
 TEST(TimeMarching, NotConvergedThrowsWithASummary) {
-  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
+  flight::Controls u;
   u.collective = 6.0 * kDeg;
-  analysis::TimeMarchingOptions o;
-  o.solver = analysis::PeriodicSolver::march;
+  flight::TimeMarchingOptions o;
+  o.solver = flight::PeriodicSolver::march;
   o.max_revolutions = 2;
   try {
-    analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
+    flight::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
     FAIL() << "no error";
   } catch (const ConvergenceError& e) {
     const std::string m = e.what();
@@ -179,7 +181,7 @@ TEST(TimeMarching, NotConvergedThrowsWithASummary) {
     EXPECT_NE(m.find("after 2 iterations"), std::string::npos) << m;
   }
   o.load_samples = 6;  // not a multiple of the 4 blades
-  EXPECT_THROW(analysis::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o), std::invalid_argument);
+  EXPECT_THROW(flight::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o), std::invalid_argument);
 }
 
 // Shooting and the plain march solve the same periodicity condition of the same discrete map:
@@ -188,17 +190,17 @@ TEST(TimeMarching, NotConvergedThrowsWithASummary) {
 // the flap mode, with margin), shooting in a few revolutions where the march needs the transient
 // to decay. A shooting run stopped early reports its summary, never a result.
 TEST(TimeMarching, ShootingFindsThePlainMarchsPeriodicResponse) {
-  rotor::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
-  rotor::Controls u;
+  flight::ModalBlade blade = test::modes_only_blade(test::rigid_flapping_blade(1.1, 4.0, 0.05), 1, 0.0);
+  flight::Controls u;
   u.collective = 6.0 * kDeg, u.cyclic_cos = 1.0 * kDeg, u.cyclic_sin = -3.0 * kDeg, u.inflow = 0.02;
-  analysis::TimeMarchingOptions o;
+  flight::TimeMarchingOptions o;
   o.steps_per_rev = 96;
   o.harmonics = 12;
   o.tolerance = 1e-11;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
-  const analysis::TimeMarchingResult shot = analysis::march_to_periodic(blade, u, 0.3, zero, o);
-  o.solver = analysis::PeriodicSolver::march;
-  const analysis::TimeMarchingResult marched = analysis::march_to_periodic(blade, u, 0.3, zero, o);
+  const flight::TimeMarchingResult shot = flight::march_to_periodic(blade, u, 0.3, zero, o);
+  o.solver = flight::PeriodicSolver::march;
+  const flight::TimeMarchingResult marched = flight::march_to_periodic(blade, u, 0.3, zero, o);
   std::printf("shooting: %d Newton steps, %d revolutions; march: %d revolutions\n", shot.shooting_iterations,
               shot.revolutions, marched.revolutions);
   EXPECT_LE(shot.periodicity_error, 1e-11);
@@ -207,14 +209,14 @@ TEST(TimeMarching, ShootingFindsThePlainMarchsPeriodicResponse) {
   const double scale = marched.response.coefficients.cwiseAbs().maxCoeff();
   EXPECT_LT((shot.response.coefficients - marched.response.coefficients).cwiseAbs().maxCoeff(), 1e-9 * scale);
   double root_scale = 0.0;
-  for (const rotor::Load6& l : marched.root) root_scale = std::max(root_scale, l.cwiseAbs().maxCoeff());
+  for (const flight::Load6& l : marched.root) root_scale = std::max(root_scale, l.cwiseAbs().maxCoeff());
   for (std::size_t i = 0; i < shot.root.size(); ++i)
     EXPECT_LT((shot.root[i] - marched.root[i]).cwiseAbs().maxCoeff(), 1e-8 * root_scale) << i;
 
-  o.solver = analysis::PeriodicSolver::shooting;
+  o.solver = flight::PeriodicSolver::shooting;
   o.max_revolutions = 2;
   try {
-    analysis::march_to_periodic(blade, u, 0.3, zero, o);
+    flight::march_to_periodic(blade, u, 0.3, zero, o);
     FAIL() << "no error";
   } catch (const ConvergenceError& e) {
     const std::string m = e.what();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "rota/core/quadrature.hpp"
+#include "rota/numerics/quadrature.hpp"
 
 namespace rota::beam {
 namespace {
@@ -79,7 +79,7 @@ BladeMesh build_blade_mesh(const StructuralCase& c) {
   const Vec3<double> root = mul(Tbr, Vec3<double>{e1, 0.0, 0.0});
   const Mat3<double> I3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   const Mat3<double> Ttip = tip_from_blade(blade.tip.sweep_deg * kDeg, blade.tip.anhedral_deg * kDeg);
-  const GaussRule& gr = gauss_legendre(kGaussPoints);
+  const numerics::GaussRule& gr = numerics::gauss_legendre(kGaussPoints);
 
   for (int e = 0; e < n_el; ++e) {
     BladeModel::Element el;

@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "rota/analysis/aeroelastic_stability.hpp"
-#include "rota/analysis/flight_sensitivity.hpp"
-#include "rota/analysis/floquet.hpp"
-#include "rota/analysis/free_vibration.hpp"
-#include "rota/analysis/hover_equilibrium.hpp"
+#include "rota/flight/flight_sensitivity.hpp"
+#include "rota/flight/floquet.hpp"
+#include "rota/hover/aeroelastic_stability.hpp"
+#include "rota/hover/hover_equilibrium.hpp"
+#include "rota/structure/free_vibration.hpp"
 
 namespace rota::optimize {
 
 struct DesignVariable {
   std::string name;  // as the user calls it (lambda_h, sweep, ...)
-  std::string path;  // the case number(s) it sets (io/case_edit.hpp)
+  std::string path;  // the case number(s) it sets (input/case_edit.hpp)
   double lower = 0.0, upper = 0.0, initial = 0.0;
   double scale = 1.0;  // the optimizer's unit of this variable (> 0)
 };
@@ -40,7 +40,7 @@ struct VibrationObjective {
 
 // One flight condition of a multi-point objective.
 struct FlightPoint {
-  rotor::FlightCondition flight;
+  flight::FlightCondition flight;
   double weight = 1.0;
 };
 
@@ -68,11 +68,11 @@ struct DesignConstraints {
 
 // The analyses' settings, from the case.
 struct AnalysisSettings {
-  analysis::ForwardFlightOptions flight;
-  analysis::FloquetOptions floquet;
-  analysis::ModesOptions modes;
-  analysis::HoverOptions hover;
-  analysis::StabilityOptions stability;
+  flight::ForwardFlightOptions flight;
+  flight::FloquetOptions floquet;
+  structure::ModesOptions modes;
+  hover::HoverOptions hover;
+  hover::StabilityOptions stability;
 };
 
 // The optimizer and its settings (optimize/optimizer.hpp runs them).
@@ -97,6 +97,6 @@ struct BladeDesignProblem {
 
 // The blade and flight of the design x (values of the variables, in their order); the flight is
 // the case's (the conditions replace it).
-using DesignBuilder = std::function<analysis::DesignPoint(const Eigen::VectorXd& x)>;
+using DesignBuilder = std::function<flight::DesignPoint(const Eigen::VectorXd& x)>;
 
 }  // namespace rota::optimize

@@ -6,15 +6,15 @@
 #include <cmath>
 #include <limits>
 
-#include "rota/analysis/hover_analysis.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/parallel_for.hpp"
+#include "rota/hover/hover_analysis.hpp"
 #include "rota/optimize/stability_envelope.hpp"
 
 namespace rota::optimize {
 namespace {
 
-using rotor::Load6;
+using flight::Load6;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -47,48 +47,36 @@ double measure(const VibrationObjective& o, const Load6& c, const Load6& s, Load
 // The extra outputs of a forward-flight solution: the objective's harmonic of the hub loads
 // (cos, then sin; nondimensional) and, with Floquet options, the envelope of the exponents' real
 // parts. `floquet_out` receives the Floquet result.
-Eigen::VectorXd flight_extras(const analysis::ForwardFlightResult& r, int harmonic,
-                              const analysis::FloquetOptions* fo, double rho,
-                              analysis::FloquetResult* floquet_out = nullptr) {
+Eigen::VectorXd flight_extras(const flight::ForwardFlightResult& r, int harmonic,
+                              const flight::FloquetOptions* fo, double rho,
+                              flight::FloquetResult* floquet_out = nullptr) {
   Eigen::VectorXd e(fo ? 13 : 12);
-  const rotor::HubLoadHarmonic& h = r.hub.harmonic(harmonic);
+  const flight::HubLoadHarmonic& h = r.hub.harmonic(harmonic);
   e.head<3>() = h.cosine.head<3>() / r.force_scale;
   e.segment<3>(3) = h.cosine.tail<3>() / r.moment_scale;
   e.segment<3>(6) = h.sine.head<3>() / r.force_scale;
   e.segment<3>(9) = h.sine.tail<3>() / r.moment_scale;
   if (fo) {
-    analysis::FloquetResult fl = analysis::floquet_stability(*r.blade, r.controls, r.condition.advance_ratio,
+    flight::FloquetResult fl = flight::floquet_stability(*r.blade, r.controls, r.condition.advance_ratio,
                                                              r.response, *fo);
     std::vector<double> re;
-    for (const analysis::FloquetExponent& x : fl.exponents) re.push_back(x.s.real());
+    for (const flight::FloquetExponent& x : fl.exponents) re.push_back(x.s.real());
     e(12) = ks_envelope(re, rho);
     if (floquet_out) *floquet_out = std::move(fl);
   }
   return e;
 }
 
-// While alive, forward flight's azimuth loops run on `threads` threads; then as before.
-class FlightThreads {
- public:
-  explicit FlightThreads(int threads) : before_(analysis::flight_threads()) { analysis::set_flight_threads(threads); }
-  ~FlightThreads() { analysis::set_flight_threads(before_); }
-  FlightThreads(const FlightThreads&) = delete;
-  FlightThreads& operator=(const FlightThreads&) = delete;
-
- private:
-  int before_;
-};
-
 double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const double c = a.dot(b);
   return c * c / (a.squaredNorm() * b.squaredNorm());
 }
 
-std::vector<analysis::Mode> in_vacuo_modes(const analysis::DesignPoint& d, const analysis::ModesOptions& o) {
+std::vector<structure::Mode> in_vacuo_modes(const flight::DesignPoint& d, const structure::ModesOptions& o) {
   beam::StructuralCase s = d.structure;
   s.aero.enabled = false;  // in vacuo
   const beam::BladeModel model(s);
-  return analysis::solve_modes(model, o).modes;
+  return structure::solve_modes(model, o).modes;
 }
 
 }  // namespace
@@ -112,20 +100,20 @@ DesignEvaluator::DesignEvaluator(BladeDesignProblem problem, DesignBuilder build
   if (p.conditions.empty()) throw std::invalid_argument("no flight condition");
   Eigen::VectorXd x0(Eigen::Index(p.variables.size()));
   for (std::size_t i = 0; i < p.variables.size(); ++i) x0(Eigen::Index(i)) = p.variables[i].initial;
-  const analysis::DesignPoint d0 = builder_(x0);
+  const flight::DesignPoint d0 = builder_(x0);
   harmonic_ = p.objective.harmonic > 0 ? p.objective.harmonic : d0.structure.rotor.blades;
 
   // the followed modes: the baseline's, by label, among enough modes for the hover band too
-  analysis::ModesOptions mo = p.settings.modes;
+  structure::ModesOptions mo = p.settings.modes;
   mo.count = std::max(mo.count, p.settings.flight.basis.modes);
   problem_.settings.modes = mo;
-  const std::vector<analysis::Mode> modes = in_vacuo_modes(d0, mo);
+  const std::vector<structure::Mode> modes = in_vacuo_modes(d0, mo);
   hover_band_ = 1.2 * modes.at(std::size_t(p.settings.flight.basis.modes - 1)).frequency_per_rev;
   for (std::size_t j = 0; j < p.constraints.frequencies.size(); ++j) {
     const std::string& label = p.constraints.frequencies[j].mode;
     std::string known;
-    const analysis::Mode* found = nullptr;
-    for (const analysis::Mode& m : modes) {
+    const structure::Mode* found = nullptr;
+    for (const structure::Mode& m : modes) {
       known += (known.empty() ? "" : ", ") + m.label;
       if (!found && m.label == label) found = &m;
     }
@@ -171,8 +159,8 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       d_envelope(p.conditions.size(), Eigen::VectorXd::Zero(n));
   Eigen::MatrixXd d_frequency = Eigen::MatrixXd::Zero(Eigen::Index(p.constraints.frequencies.size()), n);
   Eigen::VectorXd d_hover = Eigen::VectorXd::Zero(n);
-  auto point = [&](const Eigen::VectorXd& y, const rotor::FlightCondition& fc) {
-    analysis::DesignPoint d = builder_(y);
+  auto point = [&](const Eigen::VectorXd& y, const flight::FlightCondition& fc) {
+    flight::DesignPoint d = builder_(y);
     d.flight = fc;
     return d;
   };
@@ -199,17 +187,18 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       if (cached) {
         sc = cached->conditions[c];
       } else {
-        const analysis::DesignPoint d = point(x, fp.flight);
+        const flight::DesignPoint d = point(x, fp.flight);
         // the design's own trim and Floquet: their azimuths on the evaluator's threads (the
         // variables' pieces below are parallel instead); same results on any count
-        const FlightThreads on(threads_);
-        auto r = std::make_shared<analysis::ForwardFlightResult>(
-            analysis::solve_forward_flight(d.structure, d.flight, p.settings.flight));
+        flight::ForwardFlightOptions ffo = p.settings.flight;
+        ffo.threads = threads_;
+        auto r = std::make_shared<flight::ForwardFlightResult>(flight::solve_forward_flight(d.structure, d.flight, ffo));
         if (int(r->hub.harmonics.size()) < harmonic_)
           throw std::invalid_argument(fmt::format("the objective's harmonic {}/rev is above the {}/rev the solution's "
                                                   "azimuths resolve", harmonic_, r->hub.harmonics.size()));
-        analysis::FloquetOptions fo = p.settings.floquet;
-        analysis::FloquetResult fl;
+        flight::FloquetOptions fo = p.settings.floquet;
+        fo.threads = threads_;
+        flight::FloquetResult fl;
         sc.extras = flight_extras(*r, harmonic_, floquet ? &fo : nullptr, p.ks_rho, &fl);
         if (floquet) {
           sc.floquet_steps = fl.steps_per_rev;
@@ -219,9 +208,9 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
         sc.flight = std::move(r);
       }
       solved->conditions.push_back(sc);
-      const analysis::ForwardFlightResult& r = *sc.flight;
+      const flight::ForwardFlightResult& r = *sc.flight;
       const Eigen::VectorXd& e = sc.extras;
-      analysis::FloquetOptions fo = p.settings.floquet;
+      flight::FloquetOptions fo = p.settings.floquet;
       fo.steps_per_rev = sc.floquet_steps;  // the neighbours on the design's RK4 grid: a smooth difference
       ConditionResult cr;
       cr.weight = fp.weight;
@@ -238,32 +227,32 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       rep.analysis_seconds += seconds_since(t0);
       if (gradient) {
         const auto t1 = std::chrono::steady_clock::now();
-        std::vector<analysis::DesignParameter> params;
+        std::vector<flight::DesignParameter> params;
         for (int i = 0; i < n; ++i) {
-          analysis::DesignParameter dp;
+          flight::DesignParameter dp;
           dp.name = p.variables[std::size_t(i)].name;
           dp.value = x(i);
           dp.step = step(i, kSensitivityStep);
           dp.at = [this, x, i, fc = fp.flight](double v) {
             Eigen::VectorXd y = x;
             y(i) = v;
-            analysis::DesignPoint dd = builder_(y);
+            flight::DesignPoint dd = builder_(y);
             dd.flight = fc;
             return dd;
           };
           params.push_back(std::move(dp));
         }
-        analysis::SensitivityOptions so;
-        so.method = analysis::SensitivityMethod::direct;
+        flight::SensitivityOptions so;
+        so.method = flight::SensitivityMethod::direct;
         so.flight = p.settings.flight;
         so.threads = threads_;
         so.extra_at_baseline = false;
         const int harmonic = harmonic_;
         const double rho = p.ks_rho;
-        so.extra_outputs = [harmonic, rho, floquet, fo](const analysis::ForwardFlightResult& rr) {
+        so.extra_outputs = [harmonic, rho, floquet, fo](const flight::ForwardFlightResult& rr) {
           return flight_extras(rr, harmonic, floquet ? &fo : nullptr, rho);
         };
-        const analysis::FlightSensitivity s = analysis::flight_sensitivities(r, params, so);
+        const flight::FlightSensitivity s = flight::flight_sensitivities(r, params, so);
         for (int i = 0; i < n; ++i) {
           const Eigen::VectorXd& de = s.parameters[std::size_t(i)].extra;
           d_measure[c](i) = gc.dot(de.head<6>()) + gs.dot(de.segment<6>(6));
@@ -279,13 +268,13 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
     if (!p.constraints.frequencies.empty()) {
       const auto t0 = std::chrono::steady_clock::now();
       auto frequencies = [&](const Eigen::VectorXd& y) {
-        const std::vector<analysis::Mode> modes = in_vacuo_modes(builder_(y), p.settings.modes);
+        const std::vector<structure::Mode> modes = in_vacuo_modes(builder_(y), p.settings.modes);
         std::vector<TrackedFrequency> out;
         for (std::size_t j = 0; j < mode_shapes0_.size(); ++j) {
           TrackedFrequency t;
           t.mode = p.constraints.frequencies[j].mode;
           t.mac = -1.0;
-          for (const analysis::Mode& m : modes) {
+          for (const structure::Mode& m : modes) {
             const double v = mac(m.shape, mode_shapes0_[j]);
             if (v > t.mac) t.mac = v, t.label = m.label, t.per_rev = m.frequency_per_rev;
           }
@@ -309,18 +298,18 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
     // hover stability at the given thrust: the retained modes' real parts, their envelope
     if (p.constraints.hover) {
       const auto t0 = std::chrono::steady_clock::now();
-      analysis::HoverOptions ho = p.settings.hover;
+      hover::HoverOptions ho = p.settings.hover;
       ho.collective_deg.reset(), ho.thrust_coefficient.reset();
       ho.ct_over_sigma = p.constraints.hover->ct_over_sigma;
       ho.start.reset();
       auto hover = [&](const Eigen::VectorXd& y, double* least) {
-        const analysis::DesignPoint d = builder_(y);
+        const flight::DesignPoint d = builder_(y);
         // an Arnoldi solve returns at least the retained modes' band
-        analysis::StabilityOptions so = p.settings.stability;
+        hover::StabilityOptions so = p.settings.stability;
         so.max_frequency = std::max(so.max_frequency, hover_band_);
-        const analysis::HoverAnalysis a = analysis::hover_analysis(d.structure, ho, so);
+        const hover::HoverAnalysis a = hover::hover_analysis(d.structure, ho, so);
         std::vector<double> re;
-        for (const analysis::Eigenvalue& ev : a.stability.eigenvalues)
+        for (const hover::Eigenvalue& ev : a.stability.eigenvalues)
           if (std::abs(ev.s) <= hover_band_) re.push_back(ev.s.real());
         if (re.empty()) throw ConvergenceError("hover stability: no eigenvalue in the retained modes' band");
         if (least) *least = *std::max_element(re.begin(), re.end());

@@ -4,7 +4,7 @@
 // stability, each constraint g <= 0, and on request their gradients with respect to every design
 // variable (docs/theory-optimization.md, "Gradients"):
 //   - hub loads and Floquet envelope: the implicit-function sensitivities of the trimmed solution
-//     (analysis/flight_sensitivity.hpp, the modal basis rebuilt with the design), the Floquet
+//     (flight/flight_sensitivity.hpp, the modal basis rebuilt with the design), the Floquet
 //     exponents computed along the same tangent (p +- h, x(p) +- h dx/dp): no re-trim;
 //   - frequencies and hover stability: central differences of complete re-analyses (sections
 //     re-analysed, equilibrium re-solved); each costs a few tens of milliseconds.
@@ -35,9 +35,9 @@ constexpr double kFeasibility = 1e-6;     // a g this small counts as met (the o
 struct ConditionResult {
   double weight = 1.0;
   double advance_ratio = 0.0;
-  rotor::Controls controls;
-  rotor::Load6 cosine = rotor::Load6::Zero(), sine = rotor::Load6::Zero();  // the harmonic, nondimensional
-  rotor::Load6 amplitude() const { return (cosine.array().square() + sine.array().square()).sqrt(); }
+  flight::Controls controls;
+  flight::Load6 cosine = flight::Load6::Zero(), sine = flight::Load6::Zero();  // the harmonic, nondimensional
+  flight::Load6 amplitude() const { return (cosine.array().square() + sine.array().square()).sqrt(); }
   double measure = 0.0;  // the objective's hub-load measure here
   // Floquet (with a floquet constraint): the envelope and the least-damped exponent
   std::optional<double> envelope, least_damped_real;
@@ -96,7 +96,7 @@ class DesignEvaluator {
   // The analyses of the last design evaluated: an optimizer often asks for the gradient at the
   // design it has just evaluated (a line search's accepted point), which then needs no new trim.
   struct SolvedCondition {
-    std::shared_ptr<const analysis::ForwardFlightResult> flight;
+    std::shared_ptr<const flight::ForwardFlightResult> flight;
     Eigen::VectorXd extras;  // the hub-load harmonic and the Floquet envelope (flight_extras)
     int floquet_steps = 0;
     double least_damped_real = 0.0;

@@ -1,6 +1,6 @@
 #include "rota/section/quad_points.hpp"
 
-#include "rota/core/quadrature.hpp"
+#include "rota/numerics/quadrature.hpp"
 #include "rota/section/shape_functions.hpp"
 
 namespace rota::section {
@@ -9,7 +9,7 @@ template <int K>
 const ReferenceQuad<K>& ReferenceQuad<K>::get() {
   static const ReferenceQuad<K> ref = [] {
     ReferenceQuad<K> r;
-    const GaussRule& g = gauss_legendre(K == 4 ? 2 : 3);
+    const numerics::GaussRule& g = numerics::gauss_legendre(K == 4 ? 2 : 3);
     int k = 0;
     for (size_t a = 0; a < g.points.size(); ++a)
       for (size_t b = 0; b < g.points.size(); ++b, ++k) {

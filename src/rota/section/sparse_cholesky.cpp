@@ -6,9 +6,9 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "rota/core/blas_lock.hpp"
-#include "rota/core/blas_threads.hpp"
 #include "rota/core/resource_error.hpp"
+#include "rota/numerics/blas_lock.hpp"
+#include "rota/numerics/blas_threads.hpp"
 
 namespace rota::section {
 
@@ -79,8 +79,8 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
   out_of_memory_ = common_.status == CHOLMOD_OUT_OF_MEMORY || common_.status == CHOLMOD_TOO_LARGE;
   if (!factor_) return;
   {
-    single_threaded_blas();
-    const std::lock_guard<std::mutex> lock(blas_lock());
+    numerics::single_threaded_blas();
+    const std::lock_guard<std::mutex> lock(numerics::blas_lock());
     const SerialOpenMP serial;
     cholmod_factorize(&a, factor_, &common_);
   }
@@ -106,7 +106,7 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
   bd.dtype = CHOLMOD_DOUBLE;
   cholmod_dense* x = nullptr;
   {
-    const std::lock_guard<std::mutex> lock(blas_lock());
+    const std::lock_guard<std::mutex> lock(numerics::blas_lock());
     x = cholmod_solve(CHOLMOD_A, factor_, &bd, &common_);
   }
   if (!x) {

@@ -20,7 +20,6 @@ namespace {
 
 constexpr std::size_t kPrintedEigenvalues = 12;
 constexpr std::size_t kSweptEigenvalues = 12;  // the lowest, followed across a sweep
-constexpr double kStallWarningDeg = 12.0;  // a typical rotor airfoil's stall onset at low Mach
 
 void print_hover(const BladeRun& run, const hover::HoverAnalysis& h) {
   print_blade_header("Hover", run);
@@ -111,7 +110,7 @@ int run_hover(const BladeOptions& o) {
                                                                         hover::StabilityMethod::full ? "full" : "modal");
   const hover::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover, run.spec.aero.stability);
 
-  if (h.equilibrium.max_angle_of_attack_deg > kStallWarningDeg)
+  if (h.equilibrium.max_angle_of_attack_deg > aero::kStallWarningDeg)
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "
                  "lift and damping there are overestimated", h.equilibrium.max_angle_of_attack_deg);
   const input::Json doc = result_document("hover", run, seconds_since(t0), output::hover_result_json(h));

@@ -64,6 +64,9 @@ void print_flight(const BladeRun& run, const flight::ForwardFlightResult& r, con
   if (!fl) return;
   std::cout << fmt::format("\nFloquet stability ({} RK4 steps per rev): characteristic exponents per rev, least damped first\n",
                            fl->steps_per_rev);
+  if (fl->requested_steps_per_rev > 0)
+    std::cout << fmt::format("(refined from the {} steps asked: the Liouville check failed there)\n",
+                             fl->requested_steps_per_rev);
   std::cout << fmt::format("{:>5} {:>6} {:>12} {:>12} {:>10}\n", "index", "label", "real", "imag", "zeta");
   for (std::size_t i = 0; i < fl->exponents.size() && i < kPrintedExponents; ++i) {
     const flight::FloquetExponent& e = fl->exponents[i];
@@ -133,6 +136,7 @@ int run_flight(const FlightOptions& o, bool floquet) {
   fo.threads = o.threads;
   spdlog::info("forward flight: coupled trim and response by harmonic balance");
   flight::ForwardFlightResult r = flight::solve_forward_flight(run.structure, *run.spec.flight.flight, fo);
+  for (const std::string& w : flight::flight_warnings(r)) spdlog::warn("{}", w);
   std::optional<flight::FlightSensitivity> sens;
   if (!params.empty()) {
     // of the harmonic-balance solution (before a time-marching response replaces it)
@@ -168,6 +172,9 @@ int run_flight(const FlightOptions& o, bool floquet) {
     fopt.threads = o.threads;
     spdlog::info("Floquet stability about the periodic response");
     fl = flight::floquet_stability(*r.blade, r.controls, r.condition.advance_ratio, r.response, fopt);
+    if (fl->requested_steps_per_rev > 0)
+      spdlog::warn("Floquet: {} RK4 steps per rev fail the Liouville check; refined to {}", fl->requested_steps_per_rev,
+                   fl->steps_per_rev);
   }
   const flight::FloquetResult* flp = fl ? &*fl : nullptr;
   input::Json body = output::flight_result_json(r, flp);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,48 @@ TEST_F(FlightCli, FloquetGivesTrimHubLoadsTipResponseAndExponents) {
   for (const char* f : {"result.json", "tip_response.csv", "hub_loads.csv", "hub_history.csv", "modal_response.csv",
                         "floquet.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+// A torsional stiffness typed 1e-12 trims, at a collective and an elastic twist no rotor has: the
+// run says so (warnings on stderr and in the JSON); the baseline case has no warning, and its
+// largest angle of attack over the disk is a plausible one.
+TEST_F(FlightCli, ImplausibleTrimsAreWarnedAbout) {
+  const Output base = rota("trim " + write("ff.yaml", kFlight) + " --json");
+  ASSERT_EQ(base.code, 0) << base.err;
+  const auto b = nlohmann::json::parse(base.out);
+  EXPECT_TRUE(b["warnings"].empty()) << b["warnings"].dump();
+  EXPECT_GT(b["max_angle_of_attack_deg"].get<double>(), 3.0);
+  EXPECT_LT(b["max_angle_of_attack_deg"].get<double>(), 12.0);
+  const Output o = rota("trim " + write("gj.yaml", replace(kFlight, "GJ: 44809.3", "GJ: 1.0e-12")) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  ASSERT_EQ(j["warnings"].size(), 3u) << j["warnings"].dump();
+  EXPECT_NE(o.err.find("warning: the trimmed collective is"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("check the torsional stiffness (GJ)"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("the linear lift has no stall"), std::string::npos) << o.err;
+}
+
+// A Floquet step count too small for RK4 (24 per rev here, where the automatic rule asks for
+// several hundred) is refined until the Liouville check passes, with a warning, and the verdict
+// is the automatic one's; the JSON names the steps asked and the check.
+TEST_F(FlightCli, TooFewFloquetStepsAreRefinedNotReported) {
+  const Output automatic = rota("floquet " + write("ff.yaml", kFlight) + " --json");
+  ASSERT_EQ(automatic.code, 0) << automatic.err;
+  const std::string few = replace(kFlight, "solution: {modes: 5, harmonics: 4}",
+                                  "solution: {modes: 5, harmonics: 4, floquet_steps: 24}");
+  const Output o = rota("floquet " + write("few.yaml", few) + " --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("24 RK4 steps per rev fail the Liouville check; refined to"), std::string::npos) << o.err;
+  const auto j = nlohmann::json::parse(o.out), a = nlohmann::json::parse(automatic.out);
+  const auto& check = j["floquet_check"];
+  EXPECT_EQ(check["requested_steps_per_rev"].get<int>(), 24);
+  EXPECT_GT(check["steps_per_rev"].get<int>(), 24);
+  EXPECT_TRUE(check["liouville_passed"].get<bool>());
+  EXPECT_LE(check["liouville_error"].get<double>(), check["liouville_tolerance"].get<double>());
+  EXPECT_EQ(check["stable"], a["floquet_check"]["stable"]);
+  // the least-damped exponent within the coarser grid's RK4 error (a few per cent of |s|)
+  const double s = a["floquet"][0]["real_per_rev"].get<double>(), w = a["floquet"][0]["imag_per_rev"].get<double>();
+  EXPECT_NEAR(j["floquet"][0]["real_per_rev"].get<double>(), s, 0.03 * std::hypot(s, w) + 1e-3);
 }
 
 // `--method time-marching`: the periodic response by shooting (the default) to its 1e-9, reported

@@ -131,8 +131,8 @@ hover::Eigenvalue stiff_lag(const hover::HoverAnalysis& a) { return lag_mode(a, 
 
 // ---------------------------------------------------------------------------------------------
 // V1, V2 (Figs. 8.1-8.3): the Hodges-Ormiston stiff-in-plane blade against collective 0-0.4 rad.
-// Model: w/R 0, 0.023, 0.058, 0.099, 0.142; twist 0 to -0.0155 rad; v/R -0.0005 to -0.0017;
-// 1F real -0.328 -> -0.216, 1L real -0.001 -> -0.083, 1T real -0.344 -> -0.327 per rev.
+// Model: w/R 0, 0.023, 0.058, 0.099, 0.144; twist 0 to -0.0147 rad; v/R -0.0005 to -0.0019;
+// 1F real -0.328 -> -0.217, 1L real -0.001 -> -0.080, 1T real -0.344 -> -0.327 per rev.
 TEST(HoverCases, V1V2IsotropicBladeAgainstCollective) {
   const HoverCase h = load("hodges_ormiston_stiff_inplane.yaml");
   const double R = h.structure.rotor.radius;
@@ -159,7 +159,7 @@ TEST(HoverCases, V1V2IsotropicBladeAgainstCollective) {
   // At 0.4 rad against the rigid blade on a root spring of the same flap frequency: coning
   // beta0 = gamma / nu^2 (theta / 8 - lambda / 6) = 0.122 rad with the model's inflow 0.107. The
   // elastic blade's tip deflection exceeds R beta0 by the curvature of its first mode (the model:
-  // w/R = 0.142, 1.16 beta0): bounds 1.0-1.35 beta0.
+  // w/R = 0.144, 1.18 beta0): bounds 1.0-1.35 beta0.
   {
     const double lambda = a.back().equilibrium.inflow, nu = 1.15;
     const double beta0 = 5.0 / (nu * nu) * (0.4 / 8.0 - lambda / 6.0);
@@ -182,9 +182,9 @@ TEST(HoverCases, V1V2IsotropicBladeAgainstCollective) {
   }
 }
 
-// V1 soft in-plane variant: the lag deflection is larger (the model at 0.4 rad: v/R -0.0087
-// against -0.0013, 6.8 times), the flap deflection nearly the same (within 5 %: 0.145 against
-// 0.142 R).
+// V1 soft in-plane variant: the lag deflection is larger (the model at 0.4 rad: v/R -0.0095
+// against -0.0018, 5.4 times), the flap deflection nearly the same (within 5 %: 0.146 against
+// 0.144 R).
 TEST(HoverCases, V1SoftInPlaneBladeLagsMore) {
   const HoverCase stiff = load("hodges_ormiston_stiff_inplane.yaml");
   const HoverCase soft = load("hodges_ormiston_soft_inplane.yaml");

@@ -123,11 +123,63 @@ TEST(FloquetIdentity, SumOfExponentsIsTheMeanTraceAtMu03) {
   EXPECT_NEAR(r.exponent_sum, r.mean_trace, 3e-5);
   flight::FloquetOptions coarse;
   coarse.steps_per_rev = r.steps_per_rev / 2;
+  coarse.liouville = flight::LiouvilleCheck::report;  // the RK4 defect itself is studied
   const flight::FloquetResult rc = flight::floquet_stability(blade, u, 0.3, y, coarse);
   std::printf("steps %d: difference %.3e\n", rc.steps_per_rev, rc.exponent_sum - rc.mean_trace);
   EXPECT_GT(std::abs(rc.exponent_sum - rc.mean_trace), 16.0 * std::abs(r.exponent_sum - r.mean_trace));
   EXPECT_TRUE(r.stable());
   for (const auto& e : r.exponents) std::printf("  %-3s s = %+.6f %+.6fi  shift %d\n", e.label.c_str(), e.s.real(), e.s.imag(), e.shift);
+}
+
+// A step count too small for RK4 gives wrong exponents, and the Liouville identity shows it: the
+// check refines the steps until it passes (the exponents then agree with the automatic rule's to
+// the RK4 error), or refuses. Same blade as above: the automatic rule asks ~200 steps; 24 steps
+// put h |s| = 1.7 on the fastest mode, 1 step makes RK4 unstable.
+TEST(FloquetLiouvilleCheck, TooFewStepsAreRefinedOrRefused) {
+  const beam::StructuralCase c = test::elastic_blade();
+  flight::ModalBlade blade = test::modes_only_blade(c, 5);
+  const flight::Controls u = forward_flight_controls();
+  const flight::FourierSeries y(5, 0);
+  const flight::FloquetResult automatic = flight::floquet_stability(blade, u, 0.3, y);
+  EXPECT_TRUE(automatic.liouville_passed);
+  EXPECT_EQ(automatic.requested_steps_per_rev, 0);
+  EXPECT_LT(automatic.liouville_error, 1e-2 * automatic.liouville_tolerance);
+  for (int steps : {24, 1}) {
+    flight::FloquetOptions o;
+    o.steps_per_rev = steps;
+    o.liouville = flight::LiouvilleCheck::report;
+    const flight::FloquetResult bad = flight::floquet_stability(blade, u, 0.3, y, o);
+    std::printf("%4d steps: sum %.6f, mean trace %.6f, error %.2e, allowed %.2e\n", steps, bad.exponent_sum,
+                bad.mean_trace, bad.liouville_error, bad.liouville_tolerance);
+    EXPECT_FALSE(bad.liouville_passed) << steps;
+
+    o.liouville = flight::LiouvilleCheck::refine;
+    const flight::FloquetResult refined = flight::floquet_stability(blade, u, 0.3, y, o);
+    EXPECT_TRUE(refined.liouville_passed);
+    EXPECT_EQ(refined.requested_steps_per_rev, steps);
+    EXPECT_GT(refined.steps_per_rev, steps);
+    std::printf("  refined to %d steps: error %.2e\n", refined.steps_per_rev, refined.liouville_error);
+    EXPECT_EQ(refined.steps_per_rev % steps, 0);
+    ASSERT_EQ(refined.exponents.size(), automatic.exponents.size());
+    // the coarsest passing grid: within the RK4 error of the automatic one, (h |s|)^4 / 120 of
+    // |s| on the fastest mode at h |s| <= 1 (refined grid at least 1/8 of the automatic one)
+    for (const flight::FloquetExponent& a : automatic.exponents) {
+      const auto same = std::find_if(refined.exponents.begin(), refined.exponents.end(),
+                                     [&](const flight::FloquetExponent& r) { return r.label == a.label; });
+      ASSERT_NE(same, refined.exponents.end()) << a.label;
+      EXPECT_LT(std::abs(same->s - a.s), 0.02 * std::abs(a.s) + 1e-3) << steps << " " << a.label;
+    }
+    EXPECT_EQ(refined.stable(), automatic.stable());
+
+    o.liouville = flight::LiouvilleCheck::refuse;
+    try {
+      flight::floquet_stability(blade, u, 0.3, y, o);
+      ADD_FAILURE() << steps << " steps: no error";
+    } catch (const ConvergenceError& e) {
+      EXPECT_NE(std::string(e.what()).find("Liouville check"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("solution.floquet_steps"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The rigid flapping blade, the flap mode alone: beta'' + (gamma/8)(1 + 4/3 mu sin psi) beta' + ...
@@ -201,6 +253,7 @@ TEST(FloquetConvergence, MonodromyConvergesWithStepsPerRev) {
     flight::FloquetOptions o;
     o.steps_per_rev = steps;
     o.coefficient_samples = samples;
+    o.liouville = flight::LiouvilleCheck::report;  // a convergence study of the monodromy itself
     return flight::floquet_stability(blade, u, 0.3, y, o);
   };
   auto exponent_error = [](const flight::FloquetResult& a, const flight::FloquetResult& b) {

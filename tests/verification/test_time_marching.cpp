@@ -147,6 +147,7 @@ TEST(TimeMarching, TransientDecaysByTheFloquetMonodromy) {
   const flight::TimeMarchingResult r = flight::march_to_periodic(blade, u, 0.3, Eigen::VectorXd::Zero(1), o);
   flight::FloquetOptions fo;
   fo.steps_per_rev = r.steps_per_rev;
+  fo.liouville = flight::LiouvilleCheck::report;  // the same RK4 grid as the march, whatever the check
   const flight::FloquetResult f = flight::floquet_stability(blade, u, 0.3, r.response, fo);
   std::printf("flap: %d revolutions, Floquet s = %.6f%+.6fi, |Lambda| = %.5f\n", r.revolutions, f.exponents[0].s.real(),
               f.exponents[0].s.imag(), std::abs(f.exponents[0].multiplier));

@@ -5,6 +5,10 @@
 
 namespace rota::aero {
 
+// A typical rotor airfoil's stall onset at low Mach (deg): the linear lift knows no stall, so
+// beyond it lift and damping are overestimated (a warning, not an error).
+inline constexpr double kStallWarningDeg = 12.0;
+
 struct Airfoil {
   double semichord = 0.0;           // b = c / 2 [L]
   double lift_slope = 2.0 * M_PI;   // a, per radian

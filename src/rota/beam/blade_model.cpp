@@ -168,6 +168,31 @@ Tangents BladeModel::tangents(const Eigen::VectorXd& q, bool with_airloads) cons
 }
 Eigen::MatrixXd BladeModel::stiffness(const Eigen::VectorXd& q) const { return assemble(q, false, true).K; }
 
+double BladeModel::max_angle_of_attack(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  const AirContext air = air_context(true);
+  if (!air.aero) return 0.0;
+  const Eigen::VectorXd Q = dofs_.expand(q), Qd = dofs_.expand(qd), z = Eigen::VectorXd::Zero(Q.size());
+  double worst = 0.0;
+  for (const Element& e : elements_) {
+    const LocalState s = gather(e, Q, Qd, z);
+    const Vec3<double> om = mul(e.frame, scaled_omega(dofs_.omega_blade));
+    for (size_t g = 0; g < e.points.size(); ++g) {
+      PointData p = e.points[g];
+      p.omega = om;
+      if (!(p.radius > kStallCheckRadius * case_.rotor.radius)) continue;
+      const Eigen::Matrix<double, kLocals, 1> kv = e.shapes[g] * s.q, kdv = e.shapes[g] * s.qd;
+      Locals<double> k, kd, kdd;
+      for (int i = 0; i < kLocals; ++i) k[i] = kv(i), kd[i] = kdv(i), kdd[i] = 0.0;
+      const PointAirloads<double> r = point_airloads(k, kd, kdd, p, e.air_at(p, air), *air.aero);
+      // where the in-plane flow is slow (the edge of the reverse-flow circle) the angle tends to
+      // 90 deg at a negligible dynamic pressure: watched from kStallCheckSpeed Omega R only
+      if (!r.loads.reversed && r.flow.U_eta > kStallCheckSpeed * omega_ * case_.rotor.radius)
+        worst = std::max(worst, std::abs(std::atan2(-r.flow.U_zeta, r.flow.U_eta)));
+    }
+  }
+  return worst;
+}
+
 AirloadResultant BladeModel::airload_resultant(const Eigen::VectorXd& q, bool gradient) const {
   AirloadResultant out;
   const AirContext air = air_context(true);

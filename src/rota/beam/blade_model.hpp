@@ -19,6 +19,7 @@ struct Tangents {
 
 struct AirContext;
 constexpr double kStallCheckRadius = 0.25;  // r / R from which the angle of attack is watched
+constexpr double kStallCheckSpeed = 0.2;    // and in forward flight, the in-plane flow / (Omega R) from which
 
 // The airloads of one blade summed to the hub centre, rotating hub frame components (x outboard
 // at psi, y toward the leading edge, z up along the shaft), per blade.
@@ -97,6 +98,10 @@ class BladeModel {
   RootLoads root_loads(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const;
   // The airloads at rest at q summed to the hub (with their force gradient when asked).
   AirloadResultant airload_resultant(const Eigen::VectorXd& q, bool gradient = false) const;
+  // The largest |angle of attack| (rad) outboard of kStallCheckRadius R at a moving state (the
+  // blade's velocities in the flow), where the in-plane flow exceeds kStallCheckSpeed Omega R;
+  // 0 without aerodynamics.
+  double max_angle_of_attack(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   // Node deflections and which field each dof belongs to (for labels and participation).
   std::vector<NodeDeflection> deflections(const Eigen::VectorXd& q) const;

@@ -1,9 +1,12 @@
 #include "rota/flight/floquet.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "rota/core/error.hpp"
@@ -215,50 +218,15 @@ Eigen::MatrixXd rk4_monodromy(int N, const Eigen::MatrixXd& start, System&& syst
 
 }  // namespace
 
-FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
-                                const FourierSeries& y, const FloquetOptions& o) {
-  if (y.components() != blade.modes())
-    throw std::invalid_argument("floquet: the response has " + std::to_string(y.components()) +
-                                " components, the basis " + std::to_string(blade.modes()) + " coordinates");
-  const int m = blade.basis().mode_count;  // the dynamic coordinates (the axial ones condensed)
-  if (o.coefficient_samples < 0 || (o.coefficient_samples > 0 && o.coefficient_samples < 3))
-    throw std::invalid_argument("floquet: coefficient_samples must be 0 or at least 3");
+namespace {
+
+// The exponents of the monodromy Phi (N steps) and their modes, labels and the Liouville check.
+FloquetResult exponents_of(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& averaged_system, int N,
+                           double spectral_radius, const ModalBlade& blade) {
+  const int m = blade.basis().mode_count;
   FloquetResult out;
-  const Eigen::MatrixXd A_start = system_matrix(blade, u, mu, 0.0, y);
-  out.evaluations = 1;
-  const int N = o.steps_per_rev > 0 ? o.steps_per_rev : automatic_steps_per_rev(A_start, o);
   out.steps_per_rev = N;
-  out.coefficient_samples = o.coefficient_samples;
-  Eigen::MatrixXd Phi, sum;
-  if (o.coefficient_samples == 0) {
-    // the blade linearized at every node: 2N azimuths
-    Phi = rk4_monodromy(N, A_start, [&](double psi) {
-      Eigen::MatrixXd A = system_matrix(blade, u, mu, psi, y);
-      ++out.evaluations;
-      if (o.progress) o.progress(out.evaluations, 2 * N);
-      return A;
-    }, sum);
-    // the period average by the trapezoidal rule on the 2N uniform nodes: spectrally accurate for
-    // the smooth periodic A (exact for its harmonics below 2N)
-    out.averaged_system = sum / (2.0 * N);
-  } else {
-    const int S = o.coefficient_samples;
-    std::vector<Eigen::MatrixXd> samples(S);
-    samples[0] = A_start;
-    // the samples are independent: on o.threads threads (each its own copy of the blade)
-    std::mutex progress_lock;
-    int done = 1;
-    parallel_blade_loop(blade, S - 1, o.threads, [&](ModalBlade& b, int k) {
-      const int s = k + 1;
-      samples[s] = system_matrix(b, u, mu, 2.0 * M_PI * s / S, y);
-      const std::lock_guard<std::mutex> lock(progress_lock);
-      ++out.evaluations;
-      if (o.progress) o.progress(++done, S);
-    });
-    const numerics::TrigonometricInterpolant A(samples);
-    Phi = rk4_monodromy(N, A_start, A, sum);
-    out.averaged_system = A.mean();  // the interpolant's mean: the trace identity holds for it
-  }
+  out.averaged_system = averaged_system;
   if (!Phi.allFinite()) throw ConvergenceError("floquet: the monodromy matrix is not finite");
   out.monodromy = Phi;
   out.mean_trace = out.averaged_system.trace();
@@ -315,7 +283,91 @@ FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
   std::sort(out.exponents.begin(), out.exponents.end(), [](const FloquetExponent& a, const FloquetExponent& b) {
     return a.s.real() != b.s.real() ? a.s.real() > b.s.real() : a.s.imag() < b.s.imag();
   });
+  // Liouville: the sum of all exponents is the mean trace. A multiplier reported at the resolution
+  // floor raises the sum, so then only a sum below the trace is a contradiction.
+  double scale = std::abs(out.mean_trace);
+  double magnitudes = 0.0;
+  for (const FloquetExponent& e : out.exponents) magnitudes += (e.s.imag() > 0.0 ? 2.0 : 1.0) * std::abs(e.s.real());
+  scale = std::max(scale, magnitudes);
+  const bool all_resolved =
+      std::all_of(out.exponents.begin(), out.exponents.end(), [](const FloquetExponent& e) { return e.resolved; });
+  const double defect = out.exponent_sum - out.mean_trace;
+  out.liouville_error = all_resolved ? std::abs(defect) : std::max(0.0, -defect);
+  out.liouville_tolerance = kLiouvilleRelative * scale + kLiouvilleAbsolute;
+  // Beyond RK4's stability limit for the fastest mode the monodromy can grow spuriously while the
+  // multipliers it swamps are unresolved (the one-sided check then sees nothing): not accepted.
+  const bool stable_step = 2.0 * M_PI / N * spectral_radius <= kRk4StablePhase;
+  out.liouville_passed = stable_step && out.liouville_error <= out.liouville_tolerance;
   return out;
+}
+
+}  // namespace
+
+
+
+FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
+                                const FourierSeries& y, const FloquetOptions& o) {
+  if (y.components() != blade.modes())
+    throw std::invalid_argument("floquet: the response has " + std::to_string(y.components()) +
+                                " components, the basis " + std::to_string(blade.modes()) + " coordinates");
+  if (o.coefficient_samples < 0 || (o.coefficient_samples > 0 && o.coefficient_samples < 3))
+    throw std::invalid_argument("floquet: coefficient_samples must be 0 or at least 3");
+  const Eigen::MatrixXd A_start = system_matrix(blade, u, mu, 0.0, y);
+  int evaluations = 1;
+  const double rho = eigen(A_start, "system at psi = 0").values.cwiseAbs().maxCoeff();
+  const int automatic = automatic_steps_per_rev(A_start, o);
+  const int requested = o.steps_per_rev > 0 ? o.steps_per_rev : automatic;
+  std::optional<numerics::TrigonometricInterpolant> A;  // A(psi) between the samples
+  if (o.coefficient_samples > 0) {
+    const int S = o.coefficient_samples;
+    std::vector<Eigen::MatrixXd> samples(S);
+    samples[0] = A_start;
+    // the samples are independent: on o.threads threads (each its own copy of the blade)
+    std::mutex progress_lock;
+    int done = 1;
+    parallel_blade_loop(blade, S - 1, o.threads, [&](ModalBlade& b, int k) {
+      const int s = k + 1;
+      samples[s] = system_matrix(b, u, mu, 2.0 * M_PI * s / S, y);
+      const std::lock_guard<std::mutex> lock(progress_lock);
+      ++evaluations;
+      if (o.progress) o.progress(++done, S);
+    });
+    A.emplace(samples);
+  }
+  for (int N = requested;; N *= 2) {
+    Eigen::MatrixXd Phi, sum, averaged;
+    if (!A) {
+      // the blade linearized at every node: 2N azimuths
+      int here = 1;
+      Phi = rk4_monodromy(N, A_start, [&](double psi) {
+        Eigen::MatrixXd An = system_matrix(blade, u, mu, psi, y);
+        ++evaluations;
+        if (o.progress) o.progress(++here, 2 * N);
+        return An;
+      }, sum);
+      // the period average by the trapezoidal rule on the 2N uniform nodes: spectrally accurate for
+      // the smooth periodic A (exact for its harmonics below 2N)
+      averaged = sum / (2.0 * N);
+    } else {
+      Phi = rk4_monodromy(N, A_start, *A, sum);
+      averaged = A->mean();  // the interpolant's mean: the trace identity holds for it
+    }
+    FloquetResult out = exponents_of(Phi, averaged, N, rho, blade);
+    out.evaluations = evaluations;
+    out.coefficient_samples = o.coefficient_samples;
+    if (N != requested) out.requested_steps_per_rev = requested;
+    if (out.liouville_passed || o.liouville == LiouvilleCheck::report) return out;
+    const int limit = 4 * std::max(automatic, requested);
+    if (o.liouville == LiouvilleCheck::refuse || 2 * N > limit)
+      throw ConvergenceError(fmt::format(
+          "floquet: the monodromy fails its Liouville check at {} RK4 steps per rev (sum of the exponents {:.6g} "
+          "against the mean trace {:.6g} per rev, allowed {:.2g}): its exponents would be wrong. {}",
+          N, out.exponent_sum, out.mean_trace, out.liouville_tolerance,
+          o.liouville == LiouvilleCheck::refuse
+              ? fmt::format("Leave solution.floquet_steps at 0 (the automatic rule asks {}).", automatic)
+              : "The steps were doubled to 4 times the automatic rule; check the basis and the response for a "
+                "diverged or non-smooth state."));
+  }
 }
 
 }  // namespace rota::flight

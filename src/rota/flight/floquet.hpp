@@ -17,6 +17,15 @@
 
 namespace rota::flight {
 
+// What to do when the monodromy fails its Liouville check (the sum of the exponents against the
+// period mean of trace A, FloquetResult::liouville_error): the RK4 step was too long for the
+// system, and the exponents are wrong.
+enum class LiouvilleCheck {
+  refine,  // double the steps until the check passes (up to 4x the automatic rule), else throw
+  refuse,  // throw ConvergenceError at once
+  report,  // record the error only (convergence studies of the RK4 monodromy itself)
+};
+
 struct FloquetOptions {
   // RK4 steps over one revolution. 0: automatic, h rho(A(0)) <= kStepPhase = 0.2 with rho the
   // spectral radius of the system at psi = 0 (the fastest mode, axial dofs included when the
@@ -34,7 +43,17 @@ struct FloquetOptions {
   // Threads for the coefficient samples (each on its own copy of the blade; the results do not
   // depend on it).
   int threads = 1;
+  LiouvilleCheck liouville = LiouvilleCheck::refine;
 };
+
+// The Liouville check passes when |exponent_sum - mean_trace| <= kLiouvilleRelative x (the sum of
+// |Re s| over all exponents, or |mean trace| if larger) + kLiouvilleAbsolute (per rev). At the
+// automatic step the defect is ~1e-5 of that scale (RK4's (h |s|)^4 / 120 on the fastest mode);
+// a step too long for the system (24 steps where the rule asks 400) is off by a factor of several.
+inline constexpr double kLiouvilleRelative = 1e-3, kLiouvilleAbsolute = 1e-8;
+// And the step must be within RK4's stability limit on the fastest mode of A(0): h rho <= 2.5
+// (the limit on the imaginary axis is 2 sqrt 2).
+inline constexpr double kRk4StablePhase = 2.5;
 
 struct FloquetExponent {
   std::complex<double> s;           // characteristic exponent per rev (Im: frequency per rev, >= 0)
@@ -58,6 +77,10 @@ struct FloquetResult {
   // (free of the frequency ambiguity), equals the period average of trace A up to the RK4 error.
   double exponent_sum = 0.0;
   double mean_trace = 0.0;
+  double liouville_error = 0.0;      // |exponent_sum - mean_trace|; one-sided when a multiplier is unresolved
+  double liouville_tolerance = 0.0;  // what the check allows (kLiouvilleRelative, kLiouvilleAbsolute)
+  bool liouville_passed = true;
+  int requested_steps_per_rev = 0;   // the steps asked (options or the automatic rule) when refined
   Eigen::MatrixXd monodromy;                 // Phi(2 pi), 2m x 2m
   Eigen::MatrixXd averaged_system;           // mean of A(psi) over the period
   Eigen::VectorXcd averaged_eigenvalues;     // its eigenvalues (all 2m)

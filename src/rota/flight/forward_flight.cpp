@@ -413,6 +413,16 @@ void fill_flight_result(ForwardFlightResult& out, const HarmonicBalance& hb, con
     t.lag = d.u2, t.flap = d.u3, t.twist = d.twist;
     out.tip.push_back(t);
   }
+  // the linear lift knows no stall: the largest angle of attack over the disk, for a warning
+  ModalBlade probe = blade;
+  out.max_angle_of_attack_deg = 0.0;
+  for (int i = 0; i < 24; ++i) {
+    const double psi = 2.0 * M_PI * i / 24;
+    out.max_angle_of_attack_deg =
+        std::max(out.max_angle_of_attack_deg, probe.max_angle_of_attack(u, out.condition.advance_ratio, psi,
+                                                                         out.response.value(psi), out.response.rate(psi)) /
+                                                  kDeg);
+  }
 }
 
 namespace {

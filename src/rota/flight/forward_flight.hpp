@@ -60,6 +60,7 @@ struct ForwardFlightResult {
   FourierSeries response;             // modal coordinates against azimuth
   HubLoads hub;
   double reference_mass_per_length = 0.0;    // m0: the blade's mean mass per length
+  double max_angle_of_attack_deg = 0.0;      // over the disk (24 azimuths), outboard of 25 % R
   double force_scale = 0.0, moment_scale = 0.0;  // m0 Omega^2 R^2, m0 Omega^2 R^3
   std::vector<TipSample> tip;
   int iterations = 0, continuation_steps = 0, harmonics = 0, azimuths = 0;

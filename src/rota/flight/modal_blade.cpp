@@ -64,6 +64,12 @@ void ModalBlade::place(const Controls& u, double mu, double psi) {
   model_.set_pitch(u.pitch(psi, model_.omega()));
 }
 
+double ModalBlade::max_angle_of_attack(const Controls& u, double mu, double psi, const Eigen::VectorXd& y,
+                                       const Eigen::VectorXd& yp) {
+  place(u, mu, psi);
+  return model_.max_angle_of_attack(physical(y), model_.omega() * (basis_.shapes * yp));
+}
+
 ModalEvaluation ModalBlade::evaluate(const Controls& u, double mu, double psi, const Eigen::VectorXd& y,
                                      const Eigen::VectorXd& yp, const Eigen::VectorXd& ypp, bool derivatives) {
   place(u, mu, psi);

@@ -54,6 +54,10 @@ class ModalBlade {
   const beam::BladeModel& model() const { return model_; }
   double omega() const { return model_.omega(); }
 
+  // The largest |angle of attack| (rad) along the span at azimuth psi, modal state y and y'.
+  double max_angle_of_attack(const Controls& u, double mu, double psi, const Eigen::VectorXd& y,
+                             const Eigen::VectorXd& yp);
+
   // The blade at azimuth psi in the air of advance ratio mu under the controls u.
   ModalEvaluation evaluate(const Controls& u, double mu, double psi, const Eigen::VectorXd& y,
                            const Eigen::VectorXd& yp, const Eigen::VectorXd& ypp, bool derivatives);

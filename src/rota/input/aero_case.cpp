@@ -24,6 +24,8 @@ AeroSpec read_aero(const Fields& f) {
   one_of_pair(f, "air_density", "lock_number");
   aero::AeroInput& a = s.aero;
   a.enabled = true;
+  s.chord_key = f.has("chord") ? "chord" : f.has("solidity") ? "solidity" : "chord_over_radius";
+  s.chord_where = f.where(s.chord_key);
   if (f.has("chord")) a.airfoil.semichord = 0.5 * f.number("chord");
   if (f.has("solidity")) s.solidity = f.number("solidity");
   if (f.has("chord_over_radius")) s.chord_over_radius = f.number("chord_over_radius");
@@ -113,6 +115,12 @@ void enable_aero(beam::StructuralCase& c, const AeroSpec& spec) {
   const double R = c.rotor.radius;
   if (spec.solidity) c.aero.airfoil.semichord = 0.5 * *spec.solidity * M_PI * R / c.rotor.blades;
   if (spec.chord_over_radius) c.aero.airfoil.semichord = 0.5 * *spec.chord_over_radius * R;
+  const double c_over_R = 2.0 * c.aero.airfoil.semichord / R;
+  if (!(c_over_R <= kMaxChordOverRadius))
+    throw InputError(spec.chord_where,
+                     fmt::format("aero.{}: gives a chord of {:.4g} on a rotor of radius {:.4g} (c/R = {:.3g}); a rotor "
+                                 "blade's chord is at most {} R (typically 0.03-0.1 R): check the units",
+                                 spec.chord_key, 2.0 * c.aero.airfoil.semichord, R, c_over_R, kMaxChordOverRadius));
   if (spec.lock_number) {
     beam::StructuralCase probe = c;
     probe.aero.air_density = 1.0;

@@ -17,7 +17,13 @@ struct AeroSpec {
   aero::AeroInput aero;  // enabled; semichord and air_density set when given directly
   std::optional<double> solidity, chord_over_radius, lock_number;  // resolved against the rotor and the blade
   SourceLocation where;
+  SourceLocation chord_where;  // of the key that gives the chord (chord, solidity or chord_over_radius)
+  std::string chord_key;
 };
+
+// The largest chord a rotor blade can have: half the radius (real blades have c/R of 0.03-0.1;
+// a larger one is a typing error, e.g. millimetres in an SI case).
+inline constexpr double kMaxChordOverRadius = 0.5;
 
 struct AeroSpecs {
   std::optional<AeroSpec> aero;

@@ -315,10 +315,13 @@ section::ContourSpec read_contour(const Fields& f, const MaterialTable& material
     }
     contour.segments.push_back(std::move(s));
   }
-  // Segments join end to end, within a small fraction of the contour's size.
+  // Segments join end to end, within a small fraction of the contour's size (its extent from the
+  // first point, or an arc's diameter: a closed full circle starts and ends at one point).
   double extent = 0.0;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     extent = std::max({extent, (starts[i] - starts[0]).norm(), (ends[i] - starts[0]).norm()});
+    const section::ContourSegment& s = contour.segments[i];
+    if (s.kind == section::ContourSegment::Kind::arc) extent = std::max(extent, 2.0 * s.radius);
   }
   const double tol = 1e-6 * extent;
   for (std::size_t i = 1; i < starts.size(); ++i) {
@@ -682,7 +685,15 @@ Case parse_case(const std::string& text, const std::string& file) {
   }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // every document of the stream: a case is one, and a second one would be silently ignored
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (!documents.empty()) root = documents.front();
+    for (std::size_t k = 1; k < documents.size(); ++k)
+      if (!documents[k].IsNull()) {
+        const YAML::Mark m = documents[k].Mark();
+        throw InputError({file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0},
+                         "a second YAML document (after `---`): a case file holds one case; put each case in its own file");
+      }
   } catch (const YAML::DeepRecursion& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1},
                      fmt::format("YAML nested too deeply (more than {} levels)", e.depth() - 1));

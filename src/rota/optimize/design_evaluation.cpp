@@ -212,6 +212,7 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       const Eigen::VectorXd& e = sc.extras;
       flight::FloquetOptions fo = p.settings.floquet;
       fo.steps_per_rev = sc.floquet_steps;  // the neighbours on the design's RK4 grid: a smooth difference
+      fo.liouville = flight::LiouvilleCheck::report;  // (the design's own grid passed the check)
       ConditionResult cr;
       cr.weight = fp.weight;
       cr.advance_ratio = fp.flight.advance_ratio;

@@ -55,6 +55,8 @@ input::Json flight_result_json(const flight::ForwardFlightResult& r, const fligh
   out["rigid_start"] = controls_json(r.rigid_start);
   out["thrust_coefficient"] = r.thrust_coefficient;
   out["ct_over_sigma"] = r.ct_over_sigma;
+  out["max_angle_of_attack_deg"] = r.max_angle_of_attack_deg;
+  out["warnings"] = flight::flight_warnings(r);
   out["flapping"] = {{"cos", r.flap_1c}, {"sin", r.flap_1s}};
   out["rotor"] = {{"blades", r.hub.blades},
                   {"solidity", r.rotor.solidity},
@@ -113,8 +115,12 @@ input::Json flight_result_json(const flight::ForwardFlightResult& r, const fligh
     out["floquet"] = fj;
     out["floquet_check"] = {{"exponent_sum", fl->exponent_sum},
                             {"mean_trace", fl->mean_trace},
+                            {"liouville_error", fl->liouville_error},
+                            {"liouville_tolerance", fl->liouville_tolerance},
+                            {"liouville_passed", fl->liouville_passed},
                             {"steps_per_rev", fl->steps_per_rev},
                             {"stable", fl->stable()}};
+    if (fl->requested_steps_per_rev > 0) out["floquet_check"]["requested_steps_per_rev"] = fl->requested_steps_per_rev;
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "rota/flight/floquet.hpp"
+#include "rota/flight/flight_warnings.hpp"
 #include "rota/flight/forward_flight.hpp"
 #include "rota/input/schema.hpp"
 

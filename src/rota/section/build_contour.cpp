@@ -56,6 +56,50 @@ double twice_area(const std::vector<ContourSegment>& segments) {
   return a;
 }
 
+// The mid-line as a polyline: lines whole, arcs in chords of at most 6 degrees.
+std::vector<Vector2d> polyline(const ContourSegment& s) {
+  if (s.kind == Kind::line) return {s.from, s.to};
+  const int n = std::max(1, int(std::ceil(std::abs(s.to_deg - s.from_deg) / 6.0)));
+  std::vector<Vector2d> p;
+  for (int i = 0; i <= n; ++i) p.push_back(on_arc(s, s.from_deg + (s.to_deg - s.from_deg) * i / n));
+  return p;
+}
+
+// Whether the closed pieces [a, b] and [c, d] share a point (within tol).
+bool pieces_meet(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d, double tol) {
+  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  auto distance_to = [](const Vector2d& p, const Vector2d& q0, const Vector2d& q1) {
+    const Vector2d e = q1 - q0;
+    const double t = std::clamp((p - q0).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    return (p - (q0 + t * e)).norm();
+  };
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return distance_to(a, c, d) <= tol || distance_to(b, c, d) <= tol || distance_to(c, a, b) <= tol ||
+         distance_to(d, a, b) <= tol;
+}
+
+// The first pair of segments (k < l) whose mid-lines cross or touch away from their joints, or
+// {-1, -1}. A self-intersecting mid-line has no section: its walls would overlap.
+std::pair<int, int> self_intersection(const std::vector<ContourSegment>& segs, bool closed, double tol) {
+  const int n = int(segs.size());
+  std::vector<std::vector<Vector2d>> lines;
+  for (const ContourSegment& s : segs) lines.push_back(polyline(s));
+  for (int k = 0; k < n; ++k)
+    for (int l = k + 1; l < n; ++l) {
+      const bool follows = l == k + 1, closes = closed && k == 0 && l == n - 1;
+      const std::vector<Vector2d>&a = lines[k], &b = lines[l];
+      for (std::size_t i = 0; i + 1 < a.size(); ++i)
+        for (std::size_t j = 0; j + 1 < b.size(); ++j) {
+          // the pieces at a joint of neighbours meet there by construction
+          if (follows && i + 2 == a.size() && j == 0) continue;
+          if (closes && i == 0 && j + 2 == b.size()) continue;
+          if (pieces_meet(a[i], a[i + 1], b[j], b[j + 1], tol)) return {k, l};
+        }
+    }
+  return {-1, -1};
+}
+
 ContourSegment reversed(ContourSegment s) {
   std::swap(s.from, s.to);
   std::swap(s.from_deg, s.to_deg);
@@ -179,6 +223,9 @@ SectionMesh build_contour(const SectionSpec& spec, const ContourSpec& contour,
   if (contour.closed && (start_of(segs.front()) - end_of(segs.back())).norm() > tol)
     throw InputError(segs.back().where,
                      "closed contour: the last segment does not end where the first one starts");
+  if (const auto [k, l] = self_intersection(segs, contour.closed, tol); k >= 0)
+    throw InputError(segs[l].where, "contour segment " + std::to_string(l + 1) + " crosses or touches segment " +
+                                        std::to_string(k + 1) + ": the mid-line of a contour must not intersect itself");
 
   const double T = layup_thickness(segs[0].plies, segs[0].where, "contour segment 1");
   for (size_t k = 0; k < segs.size(); ++k) {

@@ -2,10 +2,6 @@
 #include "rota/output/section_output.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
-
-#include <fstream>
-#include <stdexcept>
 
 namespace rota::output {
 namespace {
@@ -123,26 +119,6 @@ void write_section_csvs(const std::filesystem::path& dir, const std::string& nam
                      quoted(region));
   }
   write_file_atomic(dir / (name + "_elements.csv"), e);
-}
-
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
-  }
 }
 
 }  // namespace rota::output

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "rota/input/reference.hpp"
+#include "rota/output/file_writing.hpp"  // write_file_atomic, for the writers that include this
 #include "rota/input/schema.hpp"
 #include "rota/section/section_mesh.hpp"
 #include "rota/section/section_solver.hpp"
@@ -26,8 +27,5 @@ input::Json section_result_json(const section::SectionMesh& mesh, const section:
 void write_section_csvs(const std::filesystem::path& dir, const std::string& name,
                         const section::SectionMesh& mesh, const section::SectionResult& result,
                         const input::MatricesAbout& about);
-
-// Writes to a temporary file beside `path`, then renames it: readers never see half a file.
-void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace rota::output

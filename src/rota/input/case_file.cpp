@@ -534,30 +534,38 @@ void check_element_count(const Fields& f, const section::SectionSpec& spec, cons
   }
 }
 
-// Largest dimension of a section (an estimate for contours: the bounding box of its segments).
-double extent(const std::variant<section::BoxSpec, section::RectangleSpec, section::TubeSpec,
+// The bounding box of a section (an estimate for contours: the boxes of their segments); the
+// box, rectangle and tube are centred at the origin.
+struct Bounds {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  void add(const Eigen::Vector2d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  double size() const { return lo.x() > hi.x() ? 0.0 : (hi - lo).maxCoeff(); }
+};
+
+Bounds bounds(const std::variant<section::BoxSpec, section::RectangleSpec, section::TubeSpec,
                                  section::ContourSpec, section::MeshSpec>& g) {
-  if (const auto* b = std::get_if<section::BoxSpec>(&g)) return std::max(b->width, b->height);
-  if (const auto* r = std::get_if<section::RectangleSpec>(&g)) return std::max(r->width, r->height);
-  if (const auto* t = std::get_if<section::TubeSpec>(&g)) return 2 * t->outer_radius;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  auto add = [&](const Eigen::Vector2d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); };
+  Bounds b;
+  auto centred = [&b](double width, double height) {
+    b.add({-width / 2, -height / 2}), b.add({width / 2, height / 2});
+  };
+  if (const auto* box = std::get_if<section::BoxSpec>(&g)) centred(box->width, box->height);
+  if (const auto* r = std::get_if<section::RectangleSpec>(&g)) centred(r->width, r->height);
+  if (const auto* t = std::get_if<section::TubeSpec>(&g)) centred(2 * t->outer_radius, 2 * t->outer_radius);
   if (const auto* c = std::get_if<section::ContourSpec>(&g)) {
     for (const auto& s : c->segments) {
       if (s.kind == section::ContourSegment::Kind::line) {
-        add(s.from);
-        add(s.to);
+        b.add(s.from);
+        b.add(s.to);
       } else {
-        add(s.center - Eigen::Vector2d::Constant(s.radius));
-        add(s.center + Eigen::Vector2d::Constant(s.radius));
+        b.add(s.center - Eigen::Vector2d::Constant(s.radius));
+        b.add(s.center + Eigen::Vector2d::Constant(s.radius));
       }
     }
   }
-  for (const auto& p : std::get_if<section::MeshSpec>(&g) ? std::get<section::MeshSpec>(g).nodes
-                                                         : std::vector<Eigen::Vector2d>{}) {
-    add(p);
+  if (const auto* m = std::get_if<section::MeshSpec>(&g)) {
+    for (const auto& p : m->nodes) b.add(p);
   }
-  return lo.x() > hi.x() ? 0.0 : (hi - lo).maxCoeff();
+  return b;
 }
 
 bool valid_section_name(const std::string& s) {
@@ -567,7 +575,7 @@ bool valid_section_name(const std::string& s) {
   });
 }
 
-Reference read_reference(const Fields& section) {
+Reference read_reference(const Fields& section, const Bounds& box) {
   const Fields f(section.node("reference"), "reference", section.path("reference"), section.file());
   Reference ref;
   if (auto word = f.word("point")) {
@@ -575,6 +583,7 @@ Reference read_reference(const Fields& section) {
   } else {
     ref.point = "given";
     ref.at = f.vec2("point");
+    if (const auto why = far_reference_point(ref, box.lo, box.hi)) f.fail("point", *why);
   }
   if (auto word = f.word("axes")) {
     ref.axes = *word;
@@ -618,10 +627,10 @@ void read_section(const Entry& e, Case& c) {
   else if (t == "contour") spec.geometry = read_contour(f, materials);
   else spec.geometry = read_mesh(f, materials);
   const auto* mesh = std::get_if<section::MeshSpec>(&spec.geometry);
-  spec.mesh = read_density(f, mesh != nullptr, mesh ? int(mesh->elements.front().nodes.size()) : 0,
-                           extent(spec.geometry));
+  const Bounds box = bounds(spec.geometry);
+  spec.mesh = read_density(f, mesh != nullptr, mesh ? int(mesh->elements.front().nodes.size()) : 0, box.size());
   check_element_count(f, spec, c.units);
-  c.references[spec.name] = read_reference(f);
+  c.references[spec.name] = read_reference(f, box);
   c.sections.push_back(std::move(spec));
 }
 

@@ -57,6 +57,17 @@ void set_axes(Reference& ref, const std::string& text) {
   ref.axes = "angle";
 }
 
+std::optional<std::string> far_reference_point(const Reference& ref, const Eigen::Vector2d& lo,
+                                               const Eigen::Vector2d& hi) {
+  if (ref.point != "given") return std::nullopt;
+  const double size = (hi - lo).maxCoeff();
+  const double distance = (ref.at - 0.5 * (lo + hi)).stableNorm();  // no overflow for 1e308
+  if (size > 0 && distance <= kMaxReferenceDistance * size) return std::nullopt;
+  return fmt::format("the reference point [{:g}, {:g}] is {:.3g} from the section, more than {:g} times its size "
+                     "{:.3g}: the matrices about it would lose every digit; give a point near the section",
+                     ref.at.x(), ref.at.y(), distance, kMaxReferenceDistance, size);
+}
+
 ResolvedReference resolve(const Reference& ref, const section::SectionResult& r) {
   ResolvedReference out{ref.point, ref.at, 0.0};
   if (ref.point == "origin") out.point.setZero();

@@ -2,6 +2,7 @@
 // The reference point and axes about which a section's matrices are reported: the `reference`
 // key of a section in the case file, overridden by `rota section --about POINT --axes AXES`.
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ extern const std::vector<std::string> kReferenceAxes;    // section, principal
 // Each throws std::invalid_argument with a message for the user.
 void set_point(Reference& ref, const std::string& text);
 void set_axes(Reference& ref, const std::string& text);
+
+// A given point farther from the section (the centre of its bounding box lo..hi) than
+// kMaxReferenceDistance times its size is refused: the matrices about it would lose every digit,
+// or overflow to infinities and NaNs. The reason, for a point too far; nothing for a named one.
+constexpr double kMaxReferenceDistance = 1e6;
+std::optional<std::string> far_reference_point(const Reference& ref, const Eigen::Vector2d& lo,
+                                               const Eigen::Vector2d& hi);
 
 // A reference made concrete with the section's result.
 struct ResolvedReference {

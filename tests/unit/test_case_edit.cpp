@@ -203,10 +203,17 @@ TEST(CaseEdit, TiedNumbersWithWildcardsAndSigns) {
   // a `*` that reaches something that is not a number names the item
   const InputError bad = input_error([&] { input::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.*.repeat"); });
   EXPECT_NE(bad.message().find("`sections.cus15.walls.top.0` has no key `repeat`"), std::string::npos) << bad.what();
-  const InputError twice = input_error(
-      [&] { input::with_parameter(doc, "case.yaml", "sections.cus15.walls.top.0.angle,sections.cus15.walls.top.*.angle", 1); });
-  EXPECT_EQ(twice.where().line, 11);
-  EXPECT_NE(twice.message().find("two terms of the parameter set this number"), std::string::npos) << twice.what();
+  // a number named by two terms is refused when the parameter is first read, before any edit
+  const std::string overlapping = "sections.cus15.walls.top.0.angle,sections.cus15.walls.top.*.angle";
+  for (const InputError& twice :
+       {input_error([&] { input::parameter_value(doc, "case.yaml", overlapping); }),
+        input_error([&] { input::with_parameter(doc, "case.yaml", overlapping, 1); })}) {
+    EXPECT_EQ(twice.where().line, 11);
+    EXPECT_NE(twice.message().find("the terms `sections.cus15.walls.top.0.angle` and `sections.cus15.walls.top.*.angle` "
+                                   "of the parameter name the same number"),
+              std::string::npos)
+        << twice.what();
+  }
   const InputError empty = input_error([&] { input::parameter_value(doc, "case.yaml", "sections.cus15.walls.top.0.angle,"); });
   EXPECT_NE(empty.message().find("empty term"), std::string::npos) << empty.what();
 }

@@ -519,6 +519,14 @@ beam::StructuralCase aeroelastic_case(const Case& c, const BladeSpec& spec) {
     throw InputError(location(c.root, c.file),
                      "the case has no `aero`: the aeroelastic analyses (hover) need the blade's chord, "
                      "air density and airfoil (see docs/user-guide.md)");
+  // rpm 0 is a blade at rest, valid for the structural commands; the airloads need a turning rotor
+  if (!(spec.rotor.rpm > 0)) {
+    const YAML::Node& root = c.root;  // const: reading never inserts keys
+    throw InputError(location(root["rotor"]["rpm"], c.file),
+                     fmt::format("rotor.rpm: is {:g}, but hover and forward flight need a turning rotor (the airloads, "
+                                 "the inflow and the advance ratio are made with the rotor speed): rpm > 0",
+                                 spec.rotor.rpm));
+  }
   beam::StructuralCase out = structural_case(c, spec);
   enable_aero(out, *spec.aero.aero);
   return out;

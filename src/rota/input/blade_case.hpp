@@ -67,7 +67,7 @@ constexpr std::size_t kTunedBladeCacheSize = 16;
 CacheStats tuned_blade_cache_stats();
 void clear_tuned_blade_cache();
 // The structural case with the airloads enabled; InputError (at the top of the file) when the
-// case has no `aero`.
+// case has no `aero`, and at rotor.rpm when the rotor does not turn (rpm 0).
 beam::StructuralCase aeroelastic_case(const Case& c, const BladeSpec& spec);
 
 }  // namespace rota::input

@@ -111,7 +111,7 @@ YAML::Node list_item(const Walk& w, const std::string& part) {
 
 // A number as the case file writes one: a plain (unquoted) finite decimal scalar.
 bool is_number(const YAML::Node& n) {
-  if (!n.IsScalar() || n.Tag() == "!") return false;
+  if (!n.IsScalar() || is_string_scalar(n)) return false;
   const std::string& s = n.Scalar();
   char* end = nullptr;
   errno = 0;
@@ -178,12 +178,23 @@ std::vector<Term> terms(const std::string& spec, const std::string& file, const 
 std::vector<std::pair<YAML::Node, double>> find_parameter(const YAML::Node& root, const std::string& file,
                                                           const std::string& spec) {
   std::vector<std::pair<YAML::Node, double>> out;
+  std::vector<std::string> term_of;  // the term that found each number
   try {
     for (const Term& t : terms(spec, file, root)) {
       Walk w{root, "", file, t.path};
       std::vector<YAML::Node> nodes;
       find_numbers(w, split(w), 0, nodes);
-      for (YAML::Node& n : nodes) out.emplace_back(n, t.sign);
+      for (YAML::Node& n : nodes) {
+        // a number named twice would be set twice: refused before anything is solved
+        for (std::size_t k = 0; k < out.size(); ++k) {
+          if (n.Mark().pos >= 0 && out[k].first.Mark().pos == n.Mark().pos)
+            throw InputError(location(n, file), fmt::format("{}: the terms `{}` and `{}` of the parameter name the "
+                                                            "same number; name each number once",
+                                                            spec, term_of[k], t.path));
+        }
+        out.emplace_back(n, t.sign);
+        term_of.push_back(t.path);
+      }
     }
   } catch (const YAML::Exception& e) {
     // the walk checks every node before it uses it; should the YAML reader still refuse, say where
@@ -196,7 +207,7 @@ std::vector<std::pair<YAML::Node, double>> find_parameter(const YAML::Node& root
 // Shortest text that reads back as exactly `value` ("425", "0.1", "1e-05"), a valid case-file number.
 std::string written(double value) { return fmt::format("{}", value); }
 
-std::string replaced(const std::string& text, const std::string& file, const std::string& spec, const YAML::Node& root,
+std::string replaced(const std::string& text, const YAML::Node& root,
                      std::vector<std::pair<YAML::Node, double>> numbers, double value) {
   // from the last number in the file to the first, so that the positions still to come stay
   // valid (an order of indices: sorting the nodes themselves would assign yaml-cpp nodes, which
@@ -210,8 +221,6 @@ std::string replaced(const std::string& text, const std::string& file, const std
   for (std::size_t k = 0; k < order.size() && in_place; ++k) {
     const auto& [node, sign] = numbers[order[k]];
     const int at = node.Mark().pos;
-    if (k > 0 && pos(order[k - 1]) == at)
-      throw InputError(location(node, file), spec + ": two terms of the parameter set this number");
     in_place = at >= 0 && text.compare(std::size_t(at), node.Scalar().size(), node.Scalar()) == 0;
     if (in_place) out = out.substr(0, std::size_t(at)) + written(sign * value) + out.substr(std::size_t(at) + node.Scalar().size());
   }
@@ -234,7 +243,7 @@ std::string with_parameter(const std::string& case_text, const std::string& file
                            double value) {
   if (!std::isfinite(value)) throw std::invalid_argument("with_parameter: the value must be finite");
   const YAML::Node root = load(case_text, file);
-  std::string text = replaced(case_text, file, path, root, find_parameter(root, file, path), value);
+  std::string text = replaced(case_text, root, find_parameter(root, file, path), value);
   parse_case(text, file);  // the edited case is checked whole, as if read from the file
   return text;
 }

@@ -188,7 +188,8 @@ std::vector<ObjectSchema> build() {
                           "(`principal_axis_deg` of the result), or an angle [deg] from x2 toward x3"),
                       {"section", "principal"})},
                "The centres (`shear_center`, `tension_center`, `mass_center`) are always reported in "
-               "section coordinates. On the command line `rota section --about POINT --axes AXES` "
+               "section coordinates. A point given by its coordinates must lie within 1e6 times the "
+               "section's size of its centre (farther, the matrices would lose every digit). On the command line `rota section --about POINT --axes AXES` "
                "overrides both keys for every section."});
 
   auto common = [](std::string type) {
@@ -764,7 +765,8 @@ std::string schema_markdown() {
       "a full example.\n\n"
       "Units: the numbers are used as given, in the system named by `units`. [F] force (N or lb), "
       "[L] length (m or in), [M] mass (kg or lb s^2/in), angles in degrees. Every number must be "
-      "finite. A key not listed for an object is an error. List items are numbered from 1 in "
+      "finite and written as a number: a quoted one (`rpm: \"383\"`) or one tagged `!!str` is a string, "
+      "refused where a number is expected. A key not listed for an object is an error. List items are numbered from 1 in "
       "error messages.\n\n";
   for (const ObjectSchema& s : schemas()) {
     md += fmt::format("## {}\n\n{}\n\n", s.kind, s.description);
@@ -786,8 +788,15 @@ std::string schema_markdown() {
 namespace rota::input {
 namespace {
 
-// Plain scalars have the non-specific tag "?", quoted ones "!": a quoted "5" is a string.
-bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+// A value of the file as echoed in a message: at most 40 characters (a 10 MB number is not
+// repeated whole), control and non-ASCII bytes as `?`.
+std::string excerpt(std::string s) {
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  }
+  return s;
+}
 
 bool yaml_special_float(const std::string& s) {
   static const char* forms[] = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf",
@@ -855,34 +864,35 @@ void check_scalar(T type, C constraint, const std::vector<std::string>& choices,
                          : type == T::string ? "a string" : "true or false";
   if (!v.IsScalar()) fail("must be " + what + ", got " + describe_node(v));
   const std::string& s = v.Scalar();
+  const std::string shown = excerpt(s);
   if (type == T::string) {
     if (constraint == C::non_empty && s.empty()) fail("must be a non-empty string");
   } else if (type == T::boolean) {
-    if (quoted(v) || (s != "true" && s != "false")) fail("must be true or false, got " + describe_node(v));
+    if (is_string_scalar(v) || (s != "true" && s != "false")) fail("must be true or false, got " + describe_node(v));
   } else {
-    if (quoted(v)) fail("must be " + what + ", got " + describe_node(v));
-    if (type == T::number && yaml_special_float(s)) fail("must be a finite number, got " + s);
+    if (is_string_scalar(v)) fail("must be " + what + ", got " + describe_node(v));
+    if (type == T::number && yaml_special_float(s)) fail("must be a finite number, got " + shown);
     if (!decimal_syntax(s, type == T::integer)) {
       fail("must be " + what + ", got " + describe_node(v));
     }
     errno = 0;
     const double x = std::strtod(s.c_str(), nullptr);
     if (!std::isfinite(x) || (errno == ERANGE && std::abs(x) > 1.0)) {
-      fail("number " + s + " is out of range (must be a finite number)");
+      fail("number " + shown + " is out of range (must be a finite number)");
     }
-    if (type == T::integer && std::abs(x) > 2147483647.0) fail("integer " + s + " is out of range");
+    if (type == T::integer && std::abs(x) > 2147483647.0) fail("integer " + shown + " is out of range");
     switch (constraint) {
       case C::positive:
-        if (!(x > 0)) fail("must be a positive number, got " + s);
+        if (!(x > 0)) fail("must be a positive number, got " + shown);
         break;
       case C::non_negative:
-        if (!(x >= 0)) fail("must be a non-negative number (>= 0), got " + s);
+        if (!(x >= 0)) fail("must be a non-negative number (>= 0), got " + shown);
         break;
       case C::at_least_one:
-        if (!(x >= 1)) fail("must be an integer >= 1, got " + s);
+        if (!(x >= 1)) fail("must be an integer >= 1, got " + shown);
         break;
       case C::poisson:
-        if (!(x > -1.0 && x < 0.5)) fail("must be a Poisson ratio in (-1, 0.5), got " + s);
+        if (!(x > -1.0 && x < 0.5)) fail("must be a Poisson ratio in (-1, 0.5), got " + shown);
         break;
       default:
         break;
@@ -915,6 +925,11 @@ double checked_number(const YAML::Node& node, const std::string& path, const std
   return to_number(node);
 }
 
+bool is_string_scalar(const YAML::Node& n) {
+  // plain scalars have the non-specific tag "?", quoted ones "!"
+  return n.IsScalar() && (n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str");
+}
+
 SourceLocation location(const YAML::Node& node, const std::string& file) {
   SourceLocation where{file, 0, 0};
   if (node.IsDefined()) {
@@ -929,12 +944,8 @@ std::string describe_node(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing (an empty value)";
   if (n.IsSequence()) return fmt::format("a list of {} items", n.size());
   if (n.IsMap()) return "a map";
-  std::string s = n.Scalar();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
-  for (char& c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
-  }
-  return quoted(n) ? "the string \"" + s + "\"" : "`" + s + "`";
+  const std::string s = excerpt(n.Scalar());
+  return is_string_scalar(n) ? "the string \"" + s + "\"" : "`" + s + "`";
 }
 
 Fields::Fields(const YAML::Node& node, std::string_view kind, std::string path, std::string file)
@@ -1004,7 +1015,7 @@ void Fields::check_value(const Field& f, const YAML::Node& v) const {
         : f.type == T::map ? v.IsMap()
         : f.type == T::list
             ? v.IsSequence()
-            : v.IsScalar() && !quoted(v) &&
+            : v.IsScalar() && !is_string_scalar(v) &&
                   (decimal_syntax(v.Scalar(), false) || yaml_special_float(v.Scalar()));
     if (!meant_as_value) {
       const std::string value = f.type == T::vec2 ? "a point [x2, x3] of two numbers"

@@ -67,6 +67,9 @@ std::string schema_markdown();
 
 // Where a YAML node is, 1-based (0 when yaml-cpp does not know).
 SourceLocation location(const YAML::Node& node, const std::string& file);
+// A scalar written as a string however it looks: quoted ("383") or tagged !!str (!!str 383). It
+// is never read as a number, a keyword or a boolean.
+bool is_string_scalar(const YAML::Node& node);
 // "a number", "a list", "null (an empty value)", ... : what a node is, for error messages.
 std::string describe_node(const YAML::Node& node);
 // One scalar checked with the rules of a `number` field (finite, plain, not quoted) and the

@@ -9,10 +9,15 @@ namespace rota::output {
 // The tools directory: $ROTA_TOOLS_DIR, else the source tree's tools/.
 std::filesystem::path tools_dir();
 
+// Each plot script is a child process of rota that dies with it, and is killed (with a warning)
+// when it has not finished in this many seconds: $ROTA_PLOT_TIMEOUT, else 120.
+double plot_timeout_s();
+constexpr double kDefaultPlotTimeoutS = 120.0;
+
 // Runs `/usr/bin/python3 TOOLS/plot_section.py DIR NAME`, which reads DIR/NAME_nodes.csv and
 // DIR/NAME_elements.csv and writes DIR/NAME_mesh.png and DIR/NAME_warping.png. Plots are a
-// convenience: when python3 or the script is missing or fails, this logs a warning to stderr and
-// returns false; the results are written regardless.
+// convenience: when python3 or the script is missing, fails or does not finish in time, this logs
+// a warning to stderr and returns false; the results are written regardless.
 bool draw_section_plots(const std::filesystem::path& dir, const std::string& name);
 
 // Runs `/usr/bin/python3 TOOLS/plot_blade.py KIND DIR` for KIND `static` (reads

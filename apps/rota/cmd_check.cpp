@@ -11,6 +11,7 @@
 #include "rota/input/optimization_case.hpp"
 #include "rota/input/resolved_case.hpp"
 #include "rota/input/schema.hpp"
+#include "rota/output/finite_check.hpp"
 
 namespace rota::app {
 
@@ -21,7 +22,9 @@ int run_schema() {
 
 int run_check(const std::string& case_file) {
   const input::Case c = input::load_case(case_file);
-  std::cout << input::json_text(input::resolved_case_json(c)) << "\n";
+  const input::Json resolved = input::resolved_case_json(c);
+  output::require_finite(resolved);  // derived constants of extreme numbers
+  std::cout << input::json_text(resolved) << "\n";
   std::string blade;
   if (c.has_blade()) {
     const input::BladeSpec b = input::required_blade(c);

@@ -2,6 +2,7 @@
 #include "cmd_common.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <cerrno>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "checked_stdout.hpp"
 #include "rota/core/error.hpp"
 #include "rota/core/version.hpp"
 #include "rota/output/blade_output.hpp"
@@ -25,6 +27,18 @@ std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::optional<output::OutputSet> open_outputs(const std::string& out_dir) {
+  if (out_dir.empty()) return std::nullopt;
+  return std::optional<output::OutputSet>(std::in_place, out_dir);  // a prvalue: the set is never moved
+}
+
+void commit_outputs(std::optional<output::OutputSet>& outputs) {
+  check_stdout();  // a run whose printed results were lost does not replace DIR
+  if (!outputs) return;
+  outputs->commit();
+  spdlog::info("results written to {}", outputs->target().string());
 }
 
 BladeRun read_blade_run(const std::string& case_file) {

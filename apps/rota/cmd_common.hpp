@@ -2,6 +2,7 @@
 // What the subcommands of `rota` share: their options, entry points and small helpers.
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -10,8 +11,16 @@
 #include "rota/input/blade_case.hpp"
 #include "rota/input/case_file.hpp"
 #include "rota/input/schema.hpp"
+#include "rota/output/output_set.hpp"
 
 namespace rota::app {
+
+// A command-line value found wrong only once the case is read or solved (a reference point far
+// from the section): exit code 2, like bad input; what() names the option.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct SectionOptions {
   std::string case_file;
@@ -117,6 +126,13 @@ constexpr int kMaxFanSpeeds = 1000;
 // (N = 1: A alone). Throws std::invalid_argument with a message for the user.
 std::vector<double> parse_sweep_values(const std::string& text);
 constexpr int kMaxSweepPoints = 10000;
+
+// The outputs of `-o DIR` (output/output_set.hpp), checked and opened before anything is
+// computed; nothing without -o.
+std::optional<output::OutputSet> open_outputs(const std::string& out_dir);
+// At the end of a run whose results are complete: stdout checked (checked_stdout.hpp), then the
+// new files swapped in as DIR, "results written to DIR".
+void commit_outputs(std::optional<output::OutputSet>& outputs);
 
 // The whole file, or InputError when it cannot be read.
 std::string read_file(const std::string& path);

@@ -4,12 +4,13 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include "cmd_common.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
 #include "rota/structure/fan_diagram.hpp"
@@ -89,23 +90,23 @@ int run_fan(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   BladeRun run = read_blade_run(o.case_file);
   const std::vector<double> rpm = speeds(o, run);  // before the (longer) resolution of the blade
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);
   resolve(run);
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
   const int count = o.count ? *o.count : run.spec.modes.count;
   spdlog::info("fan diagram: {} modes at {} speeds", count, rpm.size());
   const structure::FanResult r = structure::fan_diagram(run.structure, rpm, count, progress_reporter(rpm));
 
   const input::Json doc = result_document("fan", run, seconds_since(t0), output::fan_result_json(r));
+  output::require_finite(doc);
   if (!o.json) print_fan(run, r);
-  if (!o.out_dir.empty()) {
-    output::write_fan_csv(dir, r);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_blade_plots(dir, "fan");
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_fan_csv(out->path(), r);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(out->path(), "fan");
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

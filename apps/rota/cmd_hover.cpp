@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include "cmd_common.hpp"
@@ -11,6 +11,7 @@
 #include "rota/hover/hover_analysis.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/input/schema.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/hover_output.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
@@ -103,9 +104,8 @@ study::SweepPoint hover_sweep_point_continued(const BladeRun& run, study::SweepS
 int run_hover(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   BladeRun run = read_blade_run(o.case_file);
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
   run.structure = input::aeroelastic_case(run.c, run.spec);
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
 
   spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
                                                                         hover::StabilityMethod::full ? "full" : "modal");
@@ -115,14 +115,15 @@ int run_hover(const BladeOptions& o) {
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "
                  "lift and damping there are overestimated", h.equilibrium.max_angle_of_attack_deg);
   const input::Json doc = result_document("hover", run, seconds_since(t0), output::hover_result_json(h));
+  output::require_finite(doc);
   if (!o.json) print_hover(run, h);
-  if (!o.out_dir.empty()) {
-    output::write_hover_csvs(dir, h);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_blade_plots(dir, "hover");
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_hover_csvs(out->path(), h);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(out->path(), "hover");
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

@@ -2,13 +2,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include "cmd_common.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
 #include "rota/structure/free_vibration.hpp"
@@ -38,9 +39,9 @@ void print_modes(const BladeRun& run, const structure::ModesResult& r) {
 
 int run_modes(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const BladeRun run = load_blade_run(o.case_file);
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+  BladeRun run = read_blade_run(o.case_file);
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
+  resolve(run);
 
   structure::ModesOptions options = run.spec.modes;
   if (o.count) options.count = *o.count;
@@ -49,14 +50,15 @@ int run_modes(const BladeOptions& o) {
   const structure::ModesResult r = structure::solve_modes(model, options);
 
   const input::Json doc = result_document("modes", run, seconds_since(t0), output::modes_result_json(r));
+  output::require_finite(doc);
   if (!o.json) print_modes(run, r);
-  if (!o.out_dir.empty()) {
-    output::write_modes_csvs(dir, r);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_blade_plots(dir, "modes");
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_modes_csvs(out->path(), r);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(out->path(), "modes");
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

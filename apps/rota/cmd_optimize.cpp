@@ -21,6 +21,7 @@
 #include "rota/input/optimization_case.hpp"
 #include "rota/optimize/evaluation_log.hpp"
 #include "rota/optimize/optimizer.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/optimization_output.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
@@ -76,8 +77,6 @@ int run_optimize(const OptimizeOptions& o) {
   input::OptimizationSpec spec = input::read_optimization(run.c, run.text, run.spec);
   const std::vector<optimize::DesignVariable> vars = spec.problem.variables;
   const std::string out_dir = !o.out_dir.empty() ? o.out_dir : o.resume_dir;
-  const std::filesystem::path dir = out_dir;
-  if (!out_dir.empty()) std::filesystem::create_directories(dir);
 
   // the checkpoint to resume from, checked against this case before any analysis
   std::vector<optimize::LoggedEvaluation> saved;
@@ -99,6 +98,8 @@ int run_optimize(const OptimizeOptions& o) {
     }
     spdlog::info("resuming from {} ({} evaluations saved)", cp.string(), saved.size());
   }
+  // the checkpoint is read from DIR; this run's files, the checkpoints among them, go to the new set
+  std::optional<output::OutputSet> out = open_outputs(out_dir);
 
   spdlog::info("baseline design: forward flight, Floquet and frequencies");
   std::unique_ptr<optimize::DesignEvaluator> evaluator;
@@ -146,13 +147,15 @@ int run_optimize(const OptimizeOptions& o) {
   oo.move_limit = bp.optimizer.move_limit;
   oo.move_floor = bp.optimizer.move_floor;
   auto write_checkpoint = [&] {
-    if (out_dir.empty()) return;
+    if (!out) return;
     nlohmann::json j = {{"rota_version", kVersion}, {"case", run.c.file}, {"input_sha256", sha},
                         {"log", optimize::evaluation_log_to_json(log.entries())}};
-    output::write_file_atomic(dir / kCheckpoint, j.dump() + "\n");
+    output::write_file_atomic(out->path() / kCheckpoint, j.dump() + "\n");
+    out->keep_on_failure(
+        fmt::format("it holds the optimization's checkpoint: --resume {} continues from it", out->path().string()));
   };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const auto previous_int = std::signal(SIGINT, on_signal);
+  const auto previous_term = std::signal(SIGTERM, on_signal);
   oo.on_iteration = [&](const optimize::Iteration& it) {
     std::cerr << fmt::format("info: iteration {:3d}  J {:.6f}  max g {:+.3e}  step {:.3g}  evaluations {}  {:.1f} s{}{}\n",
                              it.iteration, it.objective, it.max_constraint, it.step, it.evaluations,
@@ -165,8 +168,8 @@ int run_optimize(const OptimizeOptions& o) {
                problem.constraint_count, oo.max_iterations);
   const optimize::Result res = optimize::minimize(logged, oo);
   write_checkpoint();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
 
   // the optimum's report: kept from its evaluation, or analysed again (a replayed one)
   optimize::DesignReport best;
@@ -192,19 +195,20 @@ int run_optimize(const OptimizeOptions& o) {
     body["variables"].push_back({{"name", v.name}, {"path", v.path}, {"lower", v.lower}, {"upper", v.upper},
                                  {"initial", v.initial}, {"scale", v.scale}});
   const input::Json doc = result_document("optimize", run, seconds_since(t0), body);
+  output::require_finite(doc);
   if (!o.json) {
     std::cout << "\n";
     print_report("Optimum", best, vars);
     std::cout << fmt::format("\n{} after {} iterations, {} evaluations: {}\n", res.converged ? "Converged" : "Stopped",
                              res.iterations, res.evaluations, res.reason);
   }
-  if (!out_dir.empty()) {
-    output::write_history_csv(dir / "history.csv", res.history, vars);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_optimization_plots(dir);
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_history_csv(out->path() / "history.csv", res.history, vars);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_optimization_plots(out->path());
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);  // an interrupted run's too: its checkpoint and result are whole
   if (g_signal != 0) {
     spdlog::warn("interrupted: the checkpoint is in {}; continue with --resume {}", out_dir.empty() ? "(no -o)" : out_dir,
                  out_dir.empty() ? "DIR" : out_dir);

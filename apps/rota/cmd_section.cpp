@@ -5,12 +5,14 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cmd_common.hpp"
 #include "rota/core/version.hpp"
 #include "rota/input/case_file.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/input/reference.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
 #include "rota/section/section_mesh.hpp"
@@ -71,6 +73,25 @@ void print_section(const section::SectionSpec& spec, const section::SectionMesh&
   std::cout << fmt::format("principal axis      {:.6g} deg (from x2 toward x3)\n\n", r.principal_axis_deg);
 }
 
+// One section of the run, solved.
+struct Analysed {
+  section::SectionSpec spec;
+  section::SectionMesh mesh;
+  section::SectionResult result;
+  input::Reference requested;
+  input::MatricesAbout about;
+};
+
+// --about X2,X3 far from the section is refused (input::far_reference_point); a point of the
+// case file was checked when the file was read.
+void check_about(const SectionOptions& o, const Analysed& a) {
+  if (o.about.empty() || a.mesh.nodes.empty()) return;
+  Eigen::Vector2d lo = a.mesh.nodes.front(), hi = lo;
+  for (const Eigen::Vector2d& p : a.mesh.nodes) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  if (const auto why = input::far_reference_point(a.requested, lo, hi))
+    throw UsageError(fmt::format("--about {}: {}", o.about, *why));
+}
+
 }  // namespace
 
 int run_section(const SectionOptions& o) {
@@ -100,25 +121,23 @@ int run_section(const SectionOptions& o) {
       }
     }
   }
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);
 
+  // every section solved and its result checked before anything is printed
+  std::vector<Analysed> analysed;
   input::Json sections = input::Json::object();
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const section::SectionSpec& spec = selected[i];
     if (selected.size() > 1) spdlog::info("section {}/{}: {}", i + 1, selected.size(), spec.name);
-    const section::SectionMesh mesh = section::build_section_mesh(spec, c.materials);
-    const section::SectionResult r = section::analyze_section(mesh);
-    input::Reference requested = c.reference(spec.name);
-    if (!o.about.empty()) input::set_point(requested, o.about);  // checked by the command line
-    if (!o.axes.empty()) input::set_axes(requested, o.axes);
-    const input::MatricesAbout about = input::matrices_about(r, input::resolve(requested, r));
-    sections[spec.name] = output::section_result_json(mesh, r, about, c.units);
-    if (!o.json) print_section(spec, mesh, r, requested, about, c.units);
-    if (!o.out_dir.empty()) {
-      output::write_section_csvs(dir, spec.name, mesh, r, about);
-      if (o.plots) output::draw_section_plots(dir, spec.name);
-    }
+    Analysed a{spec, section::build_section_mesh(spec, c.materials), {}, c.reference(spec.name), {}};
+    if (!o.about.empty()) input::set_point(a.requested, o.about);  // checked by the command line
+    if (!o.axes.empty()) input::set_axes(a.requested, o.axes);
+    check_about(o, a);
+    a.result = section::analyze_section(a.mesh);
+    a.about = input::matrices_about(a.result, input::resolve(a.requested, a.result));
+    sections[spec.name] = output::section_result_json(a.mesh, a.result, a.about, c.units);
+    output::require_finite(sections[spec.name], "sections." + spec.name);
+    analysed.push_back(std::move(a));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const input::Json doc = {{"rota_version", kVersion},
@@ -128,11 +147,19 @@ int run_section(const SectionOptions& o) {
                         {"units", c.units},
                         {"wall_time_s", wall},
                         {"sections", sections}};
-  if (!o.out_dir.empty()) {
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    spdlog::info("results written to {}", dir.string());
+  output::require_finite(doc);
+  if (!o.json) {
+    for (const Analysed& a : analysed) print_section(a.spec, a.mesh, a.result, a.requested, a.about, c.units);
+  }
+  if (out) {
+    for (const Analysed& a : analysed) output::write_section_csvs(out->path(), a.spec.name, a.mesh, a.result, a.about);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) {
+      for (const Analysed& a : analysed) output::draw_section_plots(out->path(), a.spec.name);
+    }
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

@@ -2,13 +2,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include "cmd_common.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
 #include "rota/structure/static_equilibrium.hpp"
@@ -42,23 +43,24 @@ void print_static(const BladeRun& run, const structure::StaticResult& r) {
 
 int run_static(const BladeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const BladeRun run = load_blade_run(o.case_file);
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+  BladeRun run = read_blade_run(o.case_file);
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
+  resolve(run);
 
   const beam::BladeModel model(run.structure);
   spdlog::info("static equilibrium: {} degrees of freedom", model.dofs());
   const structure::StaticResult r = structure::solve_static(model);  // ConvergenceError: exit 3
 
   const input::Json doc = result_document("static", run, seconds_since(t0), output::static_result_json(r));
+  output::require_finite(doc);
   if (!o.json) print_static(run, r);
-  if (!o.out_dir.empty()) {
-    output::write_static_csvs(dir, r);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_blade_plots(dir, "static");
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_static_csvs(out->path(), r);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(out->path(), "static");
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cmd_common.hpp"
 #include "progress.hpp"
@@ -15,6 +16,7 @@
 #include "rota/input/case_edit.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
 #include "rota/output/sweep_output.hpp"
@@ -162,13 +164,10 @@ void print_table(const Sweep& s, const std::vector<SweepPoint>& points, const st
 }
 
 void write_files(const Sweep& s, const std::vector<SweepPoint>& points, const std::vector<SweepBranch>& branches,
-                 const input::Json& doc) {
-  const std::filesystem::path dir = s.options.out_dir;
-  std::filesystem::create_directories(dir);
+                 const input::Json& doc, const std::filesystem::path& dir) {
   output::write_sweep_csv(dir, points, branches);
   output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-  if (s.options.plots) output::draw_sweep_plots(dir);
-  spdlog::info("results written to {}", dir.string());
+  if (s.options.plots) output::draw_sweep_plots(dir);  // it reads result.json
 }
 
 // Says on stderr which points failed and why; the number of them.
@@ -192,6 +191,7 @@ int run_sweep(const SweepOptions& o) {
   const double nominal_value = input::parameter_value(nominal.text, o.case_file, o.param);  // a bad path: exit 2
   const SweepAnalysis& chosen = o.analysis.empty() ? default_sweep_analysis(nominal.c) : sweep_analysis(o.analysis);
   const Sweep s{o, nominal, nominal_value, parse_sweep_values(o.values), chosen};
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before any point is solved
   spdlog::info("sweep of {} over {} values from {:g} to {:g}: {} analysis", o.param, s.values.size(), s.values.front(),
                s.values.back(), chosen.name);
 
@@ -199,9 +199,11 @@ int run_sweep(const SweepOptions& o) {
   const std::vector<SweepBranch> branches = study::track_modes(points, chosen.follow_labels);
   warn_weak_correlation(s, points, branches);
   const input::Json doc = document(s, points, branches, seconds_since(t0));
+  output::require_finite(doc);
   if (!o.json) print_table(s, points, branches);
-  if (!o.out_dir.empty()) write_files(s, points, branches, doc);
+  if (out) write_files(s, points, branches, doc, out->path());
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);  // failed points are results too: the set is whole
   return report_failures(s, points) > 0 ? int(ExitCode::not_converged) : 0;
 }
 

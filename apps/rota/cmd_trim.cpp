@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -21,6 +20,7 @@
 #include "rota/input/case_edit.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
+#include "rota/output/finite_check.hpp"
 #include "rota/output/flight_output.hpp"
 #include "rota/output/plots.hpp"
 #include "rota/output/section_output.hpp"
@@ -122,11 +122,10 @@ int run_flight(const FlightOptions& o, bool floquet) {
   if (!run.spec.flight.flight)
     throw InputError(SourceLocation{o.case_file, 0, 0},
                      "the case has no `flight` block (advance ratio, helicopter, trim): `rota trim` needs one");
-  run.structure = input::aeroelastic_case(run.c, run.spec);
   std::vector<flight::DesignParameter> params;  // before the solution: a bad path is reported at once
   for (const std::string& spec : o.sensitivities) params.push_back(case_parameter(run, spec));
-  const std::filesystem::path dir = o.out_dir;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(dir);
+  std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
+  run.structure = input::aeroelastic_case(run.c, run.spec);
 
   flight::ForwardFlightOptions fo = run.spec.flight.solution;
   fo.progress = [](const std::string& line) { spdlog::info("{}", line); };
@@ -175,16 +174,17 @@ int run_flight(const FlightOptions& o, bool floquet) {
   if (periodicity) body["periodicity_convergence"] = output::convergence_json(*periodicity);
   if (sens) body["sensitivities"] = output::sensitivity_json(*sens);
   const input::Json doc = result_document(floquet ? "floquet" : "trim", run, seconds_since(t0), body);
+  output::require_finite(doc);
   if (!o.json) print_flight(run, r, flp, method);
   if (!o.json && sens) print_sensitivities(*sens);
-  if (!o.out_dir.empty()) {
-    output::write_flight_csvs(dir, r, flp);
-    if (sens) output::write_sensitivity_csv(dir, *sens);
-    output::write_file_atomic(dir / "result.json", input::json_text(doc) + "\n");
-    if (o.plots) output::draw_blade_plots(dir, "flight");
-    spdlog::info("results written to {}", dir.string());
+  if (out) {
+    output::write_flight_csvs(out->path(), r, flp);
+    if (sens) output::write_sensitivity_csv(out->path(), *sens);
+    output::write_file_atomic(out->path() / "result.json", input::json_text(doc) + "\n");
+    if (o.plots) output::draw_blade_plots(out->path(), "flight");
   }
   if (o.json) std::cout << input::json_text(doc) << "\n";
+  commit_outputs(out);
   return 0;
 }
 

@@ -1,17 +1,19 @@
 // The `rota` program: subcommands over the ROTA library. Exit codes (docs/user-guide.md):
 // 0 success, 2 bad input or usage, 3 a solver did not converge, 130 `optimize` interrupted (its
-// checkpoint written), 1 anything else.
+// checkpoint written), 1 anything else (an output not written, stdout included).
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <yaml-cpp/exceptions.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
 
+#include "checked_stdout.hpp"
 #include "cmd_common.hpp"
 #include "sweep_analyses.hpp"
 #include "rota/core/error.hpp"
@@ -38,6 +40,25 @@ CLI::Validator reference_check(void (*set)(rota::input::Reference&, const std::s
         return std::string();
       },
       name);
+}
+
+// "section, static, ...": the subcommands of the program, in the order of --help.
+std::string command_list(CLI::App& app) {
+  std::string names;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+    names += (names.empty() ? "" : ", ") + c->get_name();
+  return names;
+}
+
+bool has_command(CLI::App& app, const std::string& name) {
+  return !app.get_subcommands([&name](const CLI::App* c) { return c->get_name() == name; }).empty();
+}
+
+// CLI11's message in the program's words where it speaks of subcommands.
+std::string usage_error_text(const CLI::ParseError& e, const std::string& commands) {
+  if (e.get_name() == "RequiredError" && std::string(e.what()).find("subcommand") != std::string::npos)
+    return "a command is required; the commands are: " + commands;
+  return e.what();
 }
 
 int run(int argc, char** argv) {
@@ -181,11 +202,18 @@ int run(int argc, char** argv) {
                                                   "unless -o is given)")
       ->type_name("DIR");
 
+  const std::string commands = command_list(app);
+  if (argc >= 2 && argv[1][0] != '-' && !has_command(app, argv[1])) {
+    std::cerr << "error: unknown command \"" << argv[1] << "\"; the commands are: " << commands
+              << " (rota --help says what each does)\n";
+    return code(rota::ExitCode::bad_input);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);  // prints help, version or the usage error
-    return rc == 0 ? 0 : code(rota::ExitCode::bad_input);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "error: " << usage_error_text(e, commands) << " (--help lists the options)\n";
+    return code(rota::ExitCode::bad_input);
   }
 
   if (app.got_subcommand("schema")) return rota::app::run_schema();
@@ -212,18 +240,16 @@ int run(int argc, char** argv) {
   return rota::app::run_section(so);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Logs go to stderr so that stdout carries only results (tables or the JSON document).
-  rota::numerics::single_threaded_blas();  // ROTA parallelizes over points itself (numerics/blas_threads.hpp)
-  auto logger = spdlog::stderr_logger_mt("rota");
-  logger->set_pattern("%l: %v");
-  spdlog::set_default_logger(logger);
-  // Every exception ends here with a message in the program's words and the documented exit code;
-  // a library's own text only ever follows as the detail.
+// Every exception ends here with a message in the program's words and the documented exit code;
+// a library's own text only ever follows as the detail.
+int run_reporting_errors(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    const int rc = run(argc, argv);
+    rota::app::check_stdout();  // the last of the results reached their reader
+    return rc;
+  } catch (const rota::app::UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return code(rota::ExitCode::bad_input);
   } catch (const rota::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return code(rota::ExitCode::bad_input);
@@ -260,4 +286,25 @@ int main(int argc, char** argv) {
     std::cerr << "error: unknown internal error\n";
     return code(rota::ExitCode::other);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rota::app::install_checked_stdout();
+  // A file grown past the size limit (ulimit -f) is a write error with its reason, not a kill.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Logs go to stderr so that stdout carries only results (tables or the JSON document).
+  rota::numerics::single_threaded_blas();  // ROTA parallelizes over points itself (numerics/blas_threads.hpp)
+  auto logger = spdlog::stderr_logger_mt("rota");
+  logger->set_pattern("%l: %v");
+  spdlog::set_default_logger(logger);
+  const int rc = run_reporting_errors(argc, argv);
+  try {
+    rota::app::check_stdout();  // what an error path printed before it failed
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return rc != 0 ? rc : code(rota::ExitCode::other);
+  }
+  return rc;
 }

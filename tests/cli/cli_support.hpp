@@ -37,6 +37,18 @@ inline Output run_rota(const std::string& args, const fs::path& dir) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+// The program, quoted for a shell command line.
+inline std::string rota_command() { return std::string("'") + ROTA_EXE + "'"; }
+
+// Runs the shell command line `script` (rota_command() in it) with its stdout and stderr captured
+// in files of `dir`, unless the script redirects them itself; the exit code as run_rota.
+inline Output run_shell(const std::string& script, const fs::path& dir) {
+  const fs::path out = dir / "out.txt", err = dir / "err.txt";
+  const std::string cmd = "(" + script + ") >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
 // A small valid forward-flight case (a uniform soft-in-plane blade, mu = 0.25, propulsive trim)
 // for the flight commands' tests.
 inline const std::string kFlight = R"(rota: 1

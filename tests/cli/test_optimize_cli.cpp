@@ -47,9 +47,11 @@ TEST_F(OptimizeCli, AnInterruptedRunResumesToTheSameOptimum) {
   const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
   ASSERT_EQ(rota("optimize " + c + " -o " + quoted(whole)).code, 0);
   const fs::path code = dir_ / "code.txt";
+  // the run writes into its new directory PARTS.tmp-PID until it ends
   const std::string script = "'" + std::string(ROTA_EXE) + "' optimize " + c + " -o " + quoted(parts) +
-                             " >/dev/null 2>&1 & p=$!; while [ ! -f " + quoted(parts / "checkpoint.json") +
-                             " ]; do sleep 0.02; done; kill -INT $p; wait $p; echo $? > " + quoted(code);
+                             " >/dev/null 2>&1 & p=$!; while [ ! -f " + quoted(parts) +
+                             ".tmp-$p/checkpoint.json ]; do sleep 0.02; done; kill -INT $p; wait $p; echo $? > " +
+                             quoted(code);
   ASSERT_EQ(std::system(script.c_str()), 0);  // std::system runs it with sh
   ASSERT_EQ(slurp(code), "130\n");
   EXPECT_LT(result(parts)["iterations"].get<int>(), result(whole)["iterations"].get<int>());

@@ -1,7 +1,7 @@
 // The free-vibration trends of the composite blades against the report's stated trends (NASA CR-4665,
 // Chapter IX, cases H1 and H2): the single-cell and two-cell blades of
 // examples/composite_blade_{single_cell,two_cell}.yaml, built as apps/rota_study builds them
-// (analysis::composite_study), with the ply angles of one wall family varied (layup convention:
+// (study::run_parametric_study, study/composite_study.hpp), with the ply angles of one wall family varied (layup convention:
 // study::with_wall_angles, docs/studies.md).
 //
 // Numbers of the model (rota_study, examples/studies/*.csv), ranges over Lambda = -90..90 deg:

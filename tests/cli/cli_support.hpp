@@ -49,6 +49,15 @@ inline Output run_shell(const std::string& script, const fs::path& dir) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+// One small section, quick to solve (for the tests of outputs and exit codes).
+inline const char* const kBar = R"(rota: 1
+units: SI
+materials:
+  alu: {E: 7.0e10, nu: 0.33, rho: 2700}
+sections:
+  bar: {type: rectangle, width: 0.1, height: 0.05, material: alu}
+)";
+
 // A small valid forward-flight case (a uniform soft-in-plane blade, mu = 0.25, propulsive trim)
 // for the flight commands' tests.
 inline const std::string kFlight = R"(rota: 1

@@ -17,15 +17,6 @@ using namespace rota::test;
 
 const std::string kCus15 = std::string(ROTA_EXAMPLES) + "/chandra_cus15.yaml";
 
-// One small section, quick to solve.
-const char* kBar = R"(rota: 1
-units: SI
-materials:
-  alu: {E: 7.0e10, nu: 0.33, rho: 2700}
-sections:
-  bar: {type: rectangle, width: 0.1, height: 0.05, material: alu}
-)";
-
 class OutputFailures : public CliTest {
  protected:
   OutputFailures() : CliTest("output_failures") {}

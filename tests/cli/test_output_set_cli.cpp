@@ -19,14 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rota::test;
 
-const char* kBar = R"(rota: 1
-units: SI
-materials:
-  alu: {E: 7.0e10, nu: 0.33, rho: 2700}
-sections:
-  bar: {type: rectangle, width: 0.1, height: 0.05, material: alu}
-)";
-
 class OutputSetCli : public CliTest {
  protected:
   OutputSetCli() : CliTest("output_set") {}

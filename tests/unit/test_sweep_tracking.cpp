@@ -56,12 +56,13 @@ TEST(SweepTracking, ComplexMacIgnoresScaleAndPhase) {
   Eigen::VectorXcd a(2), b(2);
   a << cd(1, 2), cd(0, -1);
   b = cd(-3, 0.5) * a;
-  EXPECT_NEAR(numerics::complex_mac(a, b), 1.0, 1e-15);
+  // 2-vectors, a few flops: 1e-13 is far above their round-off on any kernel, far below a wrong MAC
+  EXPECT_NEAR(numerics::complex_mac(a, b), 1.0, 1e-13);
   Eigen::VectorXcd c(2), d(2);
   c << 1, cd(2, 1);  // a^H c = (1 - 2i) + i (2 + i) = 0
   d << 1, 0;         // |a^H d|^2 = |1 - 2i|^2 = 5, |a|^2 = 6
-  EXPECT_NEAR(numerics::complex_mac(a, c), 0.0, 1e-15);
-  EXPECT_NEAR(numerics::complex_mac(a, d), 5.0 / 6.0, 1e-15);
+  EXPECT_NEAR(numerics::complex_mac(a, c), 0.0, 1e-13);
+  EXPECT_NEAR(numerics::complex_mac(a, d), 5.0 / 6.0, 1e-13);
   EXPECT_EQ(numerics::complex_mac(a, Eigen::VectorXcd::Zero(2)), 0.0);
 }
 
@@ -86,7 +87,7 @@ TEST(SweepTracking, CrossingBranchesKeepTheirIdentity) {
     EXPECT_DOUBLE_EQ(branches[0].imag_per_rev[k], 1 + 0.5 * x) << "x = " << x;
     EXPECT_DOUBLE_EQ(branches[1].imag_per_rev[k], 3 - 0.5 * x) << "x = " << x;
     EXPECT_DOUBLE_EQ(branches[0].real_per_rev[k], -0.01 * (1 + 0.5 * x));
-    EXPECT_NEAR(branches[0].damping_ratio[k], 0.01 / std::hypot(0.01, 1.0), 1e-15);
+    EXPECT_NEAR(branches[0].damping_ratio[k], 0.01 / std::hypot(0.01, 1.0), 1e-13);
     // consecutive shapes turn by 0.025 rad: MAC = cos^2 for the real vector, a bit less for b
     EXPECT_GT(branches[0].mac[k], 0.999);
     EXPECT_GT(branches[1].mac[k], 0.999);

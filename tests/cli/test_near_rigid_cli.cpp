@@ -3,7 +3,7 @@
 // the hover equilibrium converge at every S (from rest, the centrifugal tension is set up before
 // the first Newton step: the hinge has no other flap stiffness), and they give the rigid blade's
 // answers independently of S: the rotating flap frequency of the rigid blade with hinge offset e,
-// nu^2 = 1 + 3 e / (2 (R - e)), and the same coning and flap damping in hover.
+// nu^2 = 1 + 3 e / (2 (R - e)), and the same coning, flap damping and damped flap frequency in hover.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,7 +41,7 @@ hover: {collective_deg: 8}
 
 TEST_F(NearRigidCli, HingedBladeConvergesAndIsTheRigidBladeFrom1e5To1e8) {
   const double e = 0.25 / 5.0, nu = std::sqrt(1 + 1.5 * e / (1 - e));
-  std::vector<double> coning, damping;
+  std::vector<double> coning, damping, frequency;
   for (double S : {1e5, 1e6, 1e7, 1e8}) {
     const std::string c = near_rigid(S);
     const Output m = rota("modes " + c + " --json");
@@ -54,10 +54,14 @@ TEST_F(NearRigidCli, HingedBladeConvergesAndIsTheRigidBladeFrom1e5To1e8) {
     EXPECT_LE(jh["iterations"].get<int>(), 10) << S;
     coning.push_back(jh["tip"]["slope_flap"].get<double>());
     damping.push_back(jh["eigenvalues"][0]["real_per_rev"].get<double>());
+    frequency.push_back(jh["eigenvalues"][0]["imag_per_rev"].get<double>());
     EXPECT_EQ(jh["eigenvalues"][0]["label"], "1F");
   }
   for (size_t i = 1; i < coning.size(); ++i) {
     EXPECT_NEAR(coning[i], coning[0], 1e-6 * std::abs(coning[0]));
     EXPECT_NEAR(damping[i], damping[0], 1e-4 * std::abs(damping[0]));
+    // the dense solve of the inverted first-order matrix; on the direct one the frequency drifted
+    // by 4 % at 1e8. What is left at 1e8 (1.4e-4) is the linearization's round-off, eps S^2.
+    EXPECT_NEAR(frequency[i], frequency[0], 5e-4 * frequency[0]) << i;
   }
 }

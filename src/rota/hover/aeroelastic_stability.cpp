@@ -169,44 +169,69 @@ struct Spectrum {
   Eigen::MatrixXcd vectors;
 };
 
-// Every eigenvalue of M s^2 + C s + K (scaled: s per rev) from the first-order matrix by dgeev.
+// Every eigenvalue of M s^2 + C s + K (scaled: s per rev) by dgeev on the shift-inverted
+// first-order matrix B = (A - sigma I)^-1, A = [[0, I], [-M^-1 K, -M^-1 C]], s = sigma + 1 / theta.
+// Why inverted: dgeev's error is eps |B| absolute, so the low modes (large theta) come out to
+// eps relative and the highest to eps |s| / |s_min|, where on A itself the low modes carry
+// eps |A| ~ eps |s_max|^2 absolute: a near-rigid blade (stiffness 1e8 m Omega^2 R^4, lag at 4e4
+// per rev) had its flap frequency off by 4 % in the direct form, 1e-10 in this one. sigma = 0
+// when K is regular, else a small positive shift (a hinged blade's zero eigenvalue). B is formed
+// through the n x n pencil P(sigma) = K + sigma C + sigma^2 M: rows 1..n are -P^-1 [C + sigma M, M],
+// rows n+1..2n are [I, 0] + sigma (rows 1..n); its eigenvectors are A's.
 Spectrum dense_spectrum(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, const Eigen::MatrixXd& M) {
   const int nb = int(K.rows());
-  // M^-1 [K C] by LAPACK's dgesv (partial pivoting, as Eigen's LU; OpenBLAS's kernels are several
-  // times faster at this size)
-  Eigen::MatrixXd KC(nb, 2 * nb);
-  KC.leftCols(nb) = K;
-  KC.rightCols(nb) = C;
-  if (nb > 0) {
-    Eigen::MatrixXd lu = M;
+  Spectrum out;
+  if (nb == 0) return out;
+  {
+    // M singular: the first-order system has infinite eigenvalues (B: theta = 0), which no
+    // structural model should have; refused as before the inversion
+    Eigen::PartialPivLU<Eigen::MatrixXd> mlu(M);
+    const Eigen::VectorXd d = mlu.matrixLU().diagonal().cwiseAbs();
+    if (!d.allFinite() || !(d.minCoeff() > 1e3 * std::numeric_limits<double>::epsilon() * d.maxCoeff()))
+      throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+  }
+  for (const double sigma : {0.0, 0.1, 0.25}) {
+    Eigen::MatrixXd P = K + sigma * C + sigma * sigma * M;
+    Eigen::MatrixXd top(nb, 2 * nb);
+    top.leftCols(nb) = C + sigma * M;
+    top.rightCols(nb) = M;
     std::vector<int> pivots(nb);
     const int nrhs = 2 * nb;
     int info = 0;
     numerics::single_threaded_blas();
-    dgesv_(&nb, &nrhs, lu.data(), &nb, pivots.data(), KC.data(), &nb, &info);
-    if (info != 0) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
+    // LAPACK's dgesv (partial pivoting, as Eigen's LU; OpenBLAS's kernels are several times
+    // faster at this size)
+    dgesv_(&nb, &nrhs, P.data(), &nb, pivots.data(), top.data(), &nb, &info);
+    if (info != 0) continue;
+    const Eigen::VectorXd d = P.diagonal().cwiseAbs();  // U's pivots: sigma (numerically) an eigenvalue?
+    if (!(d.minCoeff() > 1e3 * std::numeric_limits<double>::epsilon() * d.maxCoeff())) continue;
+    Eigen::MatrixXd B(2 * nb, 2 * nb);
+    B.topRows(nb) = -top;
+    B.bottomRows(nb) = sigma * B.topRows(nb);
+    B.bottomLeftCorner(nb, nb).diagonal().array() += 1.0;
+    if (!B.allFinite()) continue;
+    numerics::NonsymmetricEigen es;
+    try {
+      es = numerics::nonsymmetric_eigen(B, true, nb);  // the displacement half of each vector
+    } catch (const std::runtime_error& e) {
+      throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
+    }
+    std::vector<int> kept;
+    std::vector<std::complex<double>> s(2 * nb);
+    for (int i = 0; i < 2 * nb; ++i) {
+      s[i] = sigma + 1.0 / es.values(i);
+      // Im s >= 0 is Im theta <= 0; a real theta's rounded imaginary part is exactly 0
+      if (es.values(i).imag() <= 0.0) kept.push_back(i);
+    }
+    out.values.resize(kept.size());
+    out.vectors.resize(nb, kept.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      out.values(k) = {s[kept[k]].real(), std::abs(s[kept[k]].imag())};
+      out.vectors.col(k) = es.vectors.col(kept[k]);
+    }
+    return out;
   }
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * nb, 2 * nb);
-  A.topRightCorner(nb, nb).setIdentity();
-  A.bottomRows(nb) = -KC;
-  if (!A.allFinite()) throw ConvergenceError("stability: the mass matrix of the linearized blade is singular");
-  numerics::NonsymmetricEigen es;
-  try {
-    es = numerics::nonsymmetric_eigen(A, true, nb);  // the displacement half of each vector
-  } catch (const std::runtime_error& e) {
-    throw ConvergenceError(std::string("stability: the eigenvalue solver did not converge: ") + e.what());
-  }
-  std::vector<int> kept;
-  for (int i = 0; i < 2 * nb; ++i)
-    if (es.values(i).imag() >= 0.0) kept.push_back(i);
-  Spectrum out;
-  out.values.resize(kept.size());
-  out.vectors.resize(nb, kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    out.values(k) = es.values(kept[k]);
-    out.vectors.col(k) = es.vectors.col(kept[k]);
-  }
-  return out;
+  throw ConvergenceError("stability: the linearized blade has an eigenvalue at each of the shifts 0, 0.1 and 0.25 per rev");
 }
 
 // (A - sigma I)^-1 of the first-order matrix A = [[0, I], [-M^-1 K, -M^-1 C]] through the n x n
@@ -315,9 +340,18 @@ Spectrum arnoldi_spectrum(const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, co
       Eigen::VectorXcd lam;
       Eigen::MatrixXcd Z;
       try {
-        eigs.init();
-        eigs.compute(Spectra::SortRule::LargestMagn, o.arnoldi_restarts, 1e-12);
-        if (eigs.info() != Spectra::CompInfo::Successful) {
+        // Spectra's test is |residual| < tol |theta|, theta = 1 / (s - sigma), and the residual's
+        // floor is eps max |theta|: wanted eigenvalues spread over more than 1 / (tol / eps) in
+        // |s| (a stiff blade: flap at 0.9, lag at 1200 per rev) cannot pass 1e-12, so it is tried
+        // at 1e-10 too; the low modes converge far past it, and every pair is checked against the
+        // pencil below. A wider spread (a near-rigid blade) goes to the dense solve.
+        bool converged = false;
+        for (const double tol : {1e-12, 1e-10}) {
+          eigs.init();
+          eigs.compute(Spectra::SortRule::LargestMagn, o.arnoldi_restarts, tol);
+          if ((converged = eigs.info() == Spectra::CompInfo::Successful)) break;
+        }
+        if (!converged) {
           failure = fmt::format("Arnoldi did not converge in {} restarts", o.arnoldi_restarts);
           return {};
         }

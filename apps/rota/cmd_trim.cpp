@@ -62,8 +62,8 @@ void print_flight(const BladeRun& run, const flight::ForwardFlightResult& r, con
   }
   std::cout << fmt::format("vibration objective J = {:.6e}\n", flight::vibration_objective(r));
   if (!fl) return;
-  std::cout << fmt::format("\nFloquet stability ({} RK4 steps per rev): characteristic exponents per rev, least damped first\n",
-                           fl->steps_per_rev);
+  std::cout << fmt::format("\nFloquet stability ({} {} steps per rev): characteristic exponents per rev, least damped first\n",
+                           fl->steps_per_rev, fl->integrator == "magnus" ? "Magnus" : "RK4");
   if (fl->requested_steps_per_rev > 0)
     std::cout << fmt::format("(refined from the {} steps asked: the Liouville check failed there)\n",
                              fl->requested_steps_per_rev);
@@ -167,6 +167,8 @@ int run_flight(const FlightOptions& o, bool floquet) {
     flight::FloquetOptions fopt;
     fopt.steps_per_rev = run.spec.flight.floquet_steps;
     fopt.coefficient_samples = run.spec.flight.floquet_samples;
+    fopt.integrator = run.spec.flight.floquet_integrator;
+    fopt.integration_progress = progress_reporter("monodromy");
     fopt.progress = progress_reporter("floquet");
     fopt.threads = o.threads;
     spdlog::info("Floquet stability about the periodic response");
@@ -212,6 +214,7 @@ study::SweepPoint flight_point(const BladeRun& run, bool floquet) {
   flight::FloquetOptions fo;
   fo.steps_per_rev = run.spec.flight.floquet_steps;
   fo.coefficient_samples = run.spec.flight.floquet_samples;
+  fo.integrator = run.spec.flight.floquet_integrator;
   const flight::FloquetResult fl = flight::floquet_stability(*r.blade, u, r.condition.advance_ratio, r.response, fo);
   const int m = r.blade->basis().mode_count;
   for (std::size_t i = 0; i < fl.exponents.size() && i < kPrintedExponents; ++i) {

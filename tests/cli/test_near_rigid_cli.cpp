@@ -19,7 +19,7 @@ namespace {
 class NearRigidCli : public CliTest {
  protected:
   NearRigidCli() : CliTest("near_rigid_cli") {}
-  std::string near_rigid(double S) const {
+  std::string near_rigid(double S, const std::string& flight = "") const {
     const double m = 30, omega = 300 * M_PI / 30, R = 5, EI = S * m * omega * omega * std::pow(R, 4);
     char props[256];
     std::snprintf(props, sizeof props, "{EA: %.6e, GJ: %.6e, EI_flap: %.6e, EI_lag: %.6e, mass: 30, k_m1: 0.02, k_m2: 0.02}",
@@ -33,7 +33,7 @@ blade:
   root: {flap_hinge: {spring: 0}}
 aero: {solidity: 0.07, lock_number: 8}
 hover: {collective_deg: 8}
-)");
+)" + flight);
   }
 };
 
@@ -64,4 +64,30 @@ TEST_F(NearRigidCli, HingedBladeConvergesAndIsTheRigidBladeFrom1e5To1e8) {
     // by 4 % at 1e8. What is left at 1e8 (1.4e-4) is the linearization's round-off, eps S^2.
     EXPECT_NEAR(frequency[i], frequency[0], 5e-4 * frequency[0]) << i;
   }
+}
+
+// The same blade in forward flight (mu = 0.3, propulsive trim, 6 modes): it trims at every S, and
+// its Floquet analysis, whose basis carries the clamped lag and the axial modes at 1.2e3 to 1.9e6
+// per rev, takes the Magnus integrator (RK4 would need 2e6 to 6e8 steps per rev; at 1e5 it took 68 s
+// and gave the 1F real part -0.4905242, the Magnus one's to 1e-7). The rigid flap's real part is
+// independent of S (1e-5 relative); its frequency (Im s) drifts by 3e-3 at 1e8, the linearization's
+// round-off (the modal M^-1 K holds entries of 1e13 there).
+TEST_F(NearRigidCli, HingedBladeTrimsInForwardFlightAndItsFloquetIsTheRigidBladesFrom1e5To1e8) {
+  std::vector<double> real, imag;
+  for (double S : {1e5, 1e8}) {
+    const std::string c = near_rigid(S, "flight: {advance_ratio: 0.3, weight_coefficient: 0.005, flat_plate_area_ratio: 0.01}\n"
+                                        "solution: {modes: 6, harmonics: 6}\n");
+    const Output f = rota("floquet " + c + " --json");
+    ASSERT_EQ(f.code, 0) << S << ": " << f.err;
+    const auto j = nlohmann::json::parse(f.out);
+    EXPECT_EQ(j["floquet_check"]["integrator"], "magnus") << S;
+    EXPECT_TRUE(j["floquet_check"]["liouville_passed"].get<bool>()) << S;
+    for (const auto& e : j["floquet"])
+      if (e["label"] == "1F") real.push_back(e["real_per_rev"].get<double>()), imag.push_back(e["imag_per_rev"].get<double>());
+    ASSERT_EQ(real.size(), imag.size());
+  }
+  ASSERT_EQ(real.size(), 2u);
+  EXPECT_NEAR(real[0], -0.4905242, 1e-5);
+  EXPECT_NEAR(real[1], real[0], 1e-5 * std::abs(real[0]));
+  EXPECT_NEAR(imag[1], imag[0], 5e-3 * imag[0]);
 }

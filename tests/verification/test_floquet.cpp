@@ -10,6 +10,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 
 #include "../rotor_support.hpp"
 #include "rota/core/error.hpp"
@@ -292,4 +293,76 @@ TEST(FloquetErrors, NonFiniteResponseThrows) {
   y.coefficients(0, 0) = NAN;
   EXPECT_THROW(flight::floquet_stability(blade, {}, 0.3, y), ConvergenceError);
   EXPECT_THROW(flight::floquet_stability(blade, {}, 0.3, flight::FourierSeries(2, 0)), std::invalid_argument);
+}
+
+// The commutator-free Magnus integrator (FloquetOptions::integrator) against what is known:
+//  - on a constant A (mu = 0, as in the first test) it is exact: every exponent is an eigenvalue
+//    of A to the round-off of the 12 x 12 eigenproblems and exponentials (1e-9 |lambda|), at 64
+//    steps per rev, where RK4 would carry (h |lambda|)^4 / 120 ~ 1e-3 on the 9 /rev mode;
+//  - at mu = 0.3 (periodic A) its exponents converge at fourth order in the steps (error x 16 per
+//    halving, 12 asked; against itself at 512 steps), agree with RK4 at 1024 steps (the same
+//    sampled A, so only the integrators differ) within RK4's own error, and its automatic steps
+//    are within 1e-8 per rev of the converged value;
+//  - its step check (halving) is recorded: step_change below what it allows.
+TEST(FloquetMagnus, ExactOnConstantCoefficientsAndFourthOrderInForwardFlight) {
+  const beam::StructuralCase c = test::elastic_blade();
+  {
+    flight::ModalBlade blade = test::modes_only_blade(c, 6);
+    flight::Controls u;
+    u.collective = 6.0 * kDeg, u.inflow = 0.04;
+    flight::FourierSeries y(6, 2);
+    y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
+    const numerics::NonsymmetricEigen exact = numerics::nonsymmetric_eigen(first_order(blade, u, 0.0, 0.0, y));
+    flight::FloquetOptions o;
+    o.integrator = flight::MonodromyIntegrator::magnus;
+    o.steps_per_rev = 64;
+    const flight::FloquetResult r = flight::floquet_stability(blade, u, 0.0, y, o);
+    EXPECT_EQ(r.integrator, "magnus");
+    ASSERT_EQ(r.exponents.size(), 6u);
+    for (const flight::FloquetExponent& e : r.exponents) {
+      double d = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < exact.values.size(); ++k) d = std::min(d, std::abs(exact.values(k) - e.s));
+      EXPECT_LT(d, 1e-9 * std::abs(e.s)) << e.label;
+    }
+  }
+  flight::ModalBlade blade = test::modes_only_blade(c, 5);
+  const flight::Controls u = forward_flight_controls();
+  flight::FourierSeries y(5, 1);
+  y.coefficients(0, 0) = 0.02, y.coefficients(0, 1) = 0.004, y.coefficients(1, 2) = -0.003;
+  auto run = [&](flight::MonodromyIntegrator integrator, int steps) {
+    flight::FloquetOptions o;
+    o.integrator = integrator;
+    o.steps_per_rev = steps;
+    o.coefficient_samples = 24;
+    o.liouville = flight::LiouvilleCheck::report;
+    return flight::floquet_stability(blade, u, 0.3, y, o);
+  };
+  auto error = [](const flight::FloquetResult& a, const flight::FloquetResult& b) {
+    double ds = 0.0;
+    for (const auto& e : a.exponents) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& f : b.exponents) d = std::min(d, std::abs(e.s - f.s));
+      ds = std::max(ds, d);
+    }
+    return ds;
+  };
+  const flight::FloquetResult rk4 = run(flight::MonodromyIntegrator::rk4, 1024);
+  const flight::FloquetResult ref = run(flight::MonodromyIntegrator::magnus, 512);
+  std::vector<double> errors;
+  for (int steps : {4, 8, 16}) {
+    errors.push_back(error(run(flight::MonodromyIntegrator::magnus, steps), ref));
+    std::printf("Magnus %3d steps: max |ds| %.3e against Magnus at 512\n", steps, errors.back());
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_GT(errors[i - 1] / errors[i], 12.0) << i;
+  // RK4 at 1024 steps carries ~1.3e-7 on the fastest mode (6.4 /rev; FloquetConvergence above)
+  std::printf("RK4 at 1024 against Magnus at 512: %.3e\n", error(rk4, ref));
+  EXPECT_LT(error(rk4, ref), 5e-7);
+  flight::FloquetOptions automatic;
+  automatic.integrator = flight::MonodromyIntegrator::magnus;
+  automatic.coefficient_samples = 24;
+  const flight::FloquetResult m = flight::floquet_stability(blade, u, 0.3, y, automatic);
+  EXPECT_EQ(m.steps_per_rev, flight::kMagnusMinSteps);
+  EXPECT_LT(error(m, ref), 1e-8);
+  EXPECT_TRUE(m.liouville_passed);
+  EXPECT_LE(m.step_change, flight::kMagnusStepRelative * 0.5 + flight::kMagnusStepAbsolute);
 }

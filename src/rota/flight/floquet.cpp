@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -216,6 +218,90 @@ Eigen::MatrixXd rk4_monodromy(int N, const Eigen::MatrixXd& start, System&& syst
   return Phi;
 }
 
+// One revolution of the fourth-order commutator-free Magnus integrator (Blanes & Moan 2006) on
+// Phi' = A(psi) Phi: per step Phi <- exp(h (a2 A1 + a1 A2)) exp(h (a1 A1 + a2 A2)) Phi, with A at
+// the two Gauss-Legendre nodes psi_k + (1/2 -+ sqrt(3)/6) h and a1,2 = 1/4 +- sqrt(3)/6; by the
+// Baker-Campbell-Hausdorff formula the product is the fourth-order Magnus exp(h/2 (A1 + A2) +
+// sqrt(3)/12 h^2 [A2, A1]) up to O(h^5). Without the commutator itself: on a fast mode (h |s| >> 1)
+// that term is no longer small, and its exponential grows without bound, where each factor here
+// is the exponential of a system matrix of the blade, bounded. Exact on a constant A (the fast
+// modes keep their phase at any h |s|); det = exp(h/2 tr(A1 + A2)), so the Liouville identity
+// holds to the Gauss quadrature of the trace. `sum` gets the sum of A over the 2N nodes.
+// The steps run in the real eigenvector coordinates of A(0): z = P^-1 x, P's columns the real and
+// imaginary parts of A(0)'s eigenvectors (each vector of unit norm), so that A(0) becomes block diagonal with
+// normal 2 x 2 blocks [[a, b], [-b, a]]. In (dy, dy') a fast mode's block is [[0, 1], [-w^2, -c]]
+// and its inertial coupling puts m_ij w_j^2 in the slow rows: on a blade 1e8 times stiffer than
+// m Omega^2 R^4 (w ~ 1e6 per rev) entries of 1e13 against eigenvalues of 1e6, so far from normal
+// that the scaling and squaring of exp(Omega) overflows. Where A(0)'s eigenvectors are (nearly)
+// dependent (a defective eigenvalue) the steps run in x itself.
+Eigen::MatrixXd eigenvector_coordinates(const Eigen::MatrixXd& A) {
+  const int n = int(A.rows());
+  const numerics::NonsymmetricEigen es = eigen(A, "system at psi = 0");
+  Eigen::MatrixXd P(n, n);
+  for (int i = 0; i < n; ++i) {
+    const std::complex<double> l = es.values(i);
+    if (l.imag() > 0.0 && i + 1 < n) {  // LAPACK returns a pair together, Im > 0 first
+      // both parts of one vector scaled alike: only then is the block [[a, b], [-b, a]]
+      const Eigen::VectorXcd v = es.vectors.col(i).normalized();
+      P.col(i) = v.real();
+      P.col(i + 1) = v.imag();
+      ++i;
+    } else {
+      P.col(i) = es.vectors.col(i).real().normalized();
+    }
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(P);
+  const Eigen::VectorXd d = qr.matrixR().diagonal().cwiseAbs();
+  if (!P.allFinite() || !(d.minCoeff() > 1e-10 * d.maxCoeff())) return Eigen::MatrixXd::Identity(n, n);
+  return P;
+}
+
+template <typename System>
+Eigen::MatrixXd magnus_monodromy(int N, const Eigen::MatrixXd& start, System&& system, Eigen::MatrixXd& sum,
+                                 const std::function<void(int, int)>& progress) {
+  const int n = int(start.rows());
+  const Eigen::MatrixXd P = eigenvector_coordinates(start);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> Plu(P);
+  auto transformed = [&](const Eigen::MatrixXd& A) { return Eigen::MatrixXd(Plu.solve(A * P)); };
+  const double h = 2.0 * M_PI / N, c = std::sqrt(3.0) / 6.0, a1 = 0.25 + c, a2 = 0.25 - c;
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(n, n);
+  sum = Eigen::MatrixXd::Zero(n, n);
+  const int every = std::max(1, N / 100);
+  for (int k = 0; k < N; ++k) {
+    const double psi = k * h;
+    const Eigen::MatrixXd A1 = system(psi + (0.5 - c) * h), A2 = system(psi + (0.5 + c) * h);
+    sum += A1 + A2;
+    const Eigen::MatrixXd S1 = transformed(A1), S2 = transformed(A2);
+    const Eigen::MatrixXd first = (h * (a1 * S1 + a2 * S2)).exp(), second = (h * (a2 * S1 + a1 * S2)).exp();
+    Phi = second * (first * Phi);
+    if (progress && ((k + 1) % every == 0 || k + 1 == N)) progress(k + 1, N);
+  }
+  // back to x: P Phi P^-1
+  return Eigen::MatrixXd(P * Phi * Plu.inverse());
+}
+
+// How far the real parts of two monodromies' exponents are apart, mode by mode (the exponents of
+// one averaged mode: the largest real part among them), and in the largest real part overall (what
+// the stability verdict reads, and all that is compared where a mode is in one set only: a pair
+// locking in between the two step counts).
+double real_part_change(const FloquetResult& a, const FloquetResult& b) {
+  auto by_mode = [](const FloquetResult& r) {
+    std::vector<std::pair<int, double>> top;
+    for (const FloquetExponent& e : r.exponents) {
+      auto it = std::find_if(top.begin(), top.end(), [&](const auto& t) { return t.first == e.averaged_mode; });
+      if (it == top.end()) top.push_back({e.averaged_mode, e.s.real()});
+      else it->second = std::max(it->second, e.s.real());
+    }
+    return top;
+  };
+  const auto ta = by_mode(a), tb = by_mode(b);
+  double change = std::abs(a.exponents.front().s.real() - b.exponents.front().s.real());
+  for (const auto& [mode, re] : ta)
+    for (const auto& [other, re_b] : tb)
+      if (mode == other) change = std::max(change, std::abs(re - re_b));
+  return change;
+}
+
 }  // namespace
 
 namespace {
@@ -305,6 +391,57 @@ FloquetResult exponents_of(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& av
 
 
 
+namespace {
+
+// The monodromy by the Magnus integrator, its steps checked by halving (kMagnusStepRelative).
+FloquetResult magnus_stability(ModalBlade& blade, const Controls& u, double mu, const FourierSeries& y,
+                               const FloquetOptions& o, const Eigen::MatrixXd& A_start,
+                               const std::optional<numerics::TrigonometricInterpolant>& A, int& evaluations) {
+  int N = o.steps_per_rev > 0 ? o.steps_per_rev : std::max(kMagnusMinSteps, 8 * o.coefficient_samples);
+  N = 2 * ((N + 1) / 2);
+  auto monodromy = [&](int steps) {
+    Eigen::MatrixXd sum;
+    Eigen::MatrixXd Phi;
+    if (A) {
+      Phi = magnus_monodromy(steps, A_start, *A, sum, o.integration_progress);
+    } else {
+      int here = 1;
+      Phi = magnus_monodromy(steps, A_start, [&](double psi) {
+        Eigen::MatrixXd An = system_matrix(blade, u, mu, psi, y);
+        ++evaluations;
+        if (o.progress) o.progress(++here, 2 * steps + 1);
+        return An;
+      }, sum, o.integration_progress);
+    }
+    // the period average: the interpolant's own mean, or the Gauss nodes' (the trace identity
+    // holds for the quadrature the integrator uses)
+    FloquetResult r = exponents_of(Phi, A ? A->mean() : Eigen::MatrixXd(sum / (2.0 * steps)), steps, 0.0, blade);
+    r.integrator = "magnus";
+    r.coefficient_samples = o.coefficient_samples;
+    return r;
+  };
+  FloquetResult coarse = monodromy(N / 2);
+  for (int doublings = 0;; ++doublings) {
+    FloquetResult fine = monodromy(N);
+    double scale = 0.0;
+    for (const FloquetExponent& e : fine.exponents) scale = std::max(scale, std::abs(e.s.real()));
+    fine.step_change = real_part_change(fine, coarse);
+    fine.evaluations = evaluations;
+    const bool passed = fine.step_change <= kMagnusStepRelative * scale + kMagnusStepAbsolute;
+    if (passed || o.liouville == LiouvilleCheck::report) return fine;
+    if (o.liouville == LiouvilleCheck::refuse || doublings == 4)
+      throw ConvergenceError(fmt::format(
+          "floquet: the Magnus monodromy does not settle: the largest real part changes by {:.3g} per rev "
+          "between {} and {} steps per rev (allowed {:.2g}). Check the basis and the response for a diverged or "
+          "non-smooth state, or raise solution.floquet_samples.",
+          fine.step_change, N / 2, N, kMagnusStepRelative * scale + kMagnusStepAbsolute));
+    coarse = std::move(fine);
+    N *= 2;
+  }
+}
+
+}  // namespace
+
 FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
                                 const FourierSeries& y, const FloquetOptions& o) {
   if (y.components() != blade.modes())
@@ -334,6 +471,10 @@ FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
     });
     A.emplace(samples);
   }
+  const bool magnus = o.integrator == MonodromyIntegrator::magnus ||
+                      (o.integrator == MonodromyIntegrator::automatic && o.steps_per_rev <= 0 &&
+                       automatic > kMagnusAboveRk4Steps);
+  if (magnus) return magnus_stability(blade, u, mu, y, o, A_start, A, evaluations);
   for (int N = requested;; N *= 2) {
     Eigen::MatrixXd Phi, sum, averaged;
     if (!A) {
@@ -349,7 +490,14 @@ FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
       // the smooth periodic A (exact for its harmonics below 2N)
       averaged = sum / (2.0 * N);
     } else {
-      Phi = rk4_monodromy(N, A_start, *A, sum);
+      int step = 0;
+      const int every = std::max(1, N / 100);
+      Phi = rk4_monodromy(N, A_start, [&](double psi) {
+        // asked twice per step (the middle and the end)
+        if (o.integration_progress && (++step % (2 * every) == 0 || step == 2 * N - 1))
+          o.integration_progress(std::min(N, (step + 1) / 2), N);
+        return (*A)(psi);
+      }, sum);
       averaged = A->mean();  // the interpolant's mean: the trace identity holds for it
     }
     FloquetResult out = exponents_of(Phi, averaged, N, rho, blade);

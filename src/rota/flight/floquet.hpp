@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,20 @@ enum class LiouvilleCheck {
   report,  // record the error only (convergence studies of the RK4 monodromy itself)
 };
 
+// How the monodromy is integrated. RK4's step is bound by the fastest mode of the basis (stable
+// for h rho <= 2.8, accurate for 0.2); a basis with a mode thousands of times faster than the
+// rotor (a near-rigid blade's clamped lag at 4e4 per rev) asks millions of steps per rev. The
+// fourth-order Magnus integrator, exp(Omega_k) per step, is exact on a constant A and keeps the
+// fast modes' oscillation whatever h: its step follows the periodic coefficients only.
+enum class MonodromyIntegrator {
+  automatic,  // RK4 unless its automatic rule asks more than kMagnusAboveRk4Steps
+  rk4,
+  magnus,
+};
+inline constexpr int kMagnusAboveRk4Steps = 20000;
+
 struct FloquetOptions {
+  MonodromyIntegrator integrator = MonodromyIntegrator::automatic;
   // RK4 steps over one revolution. 0: automatic, h rho(A(0)) <= kStepPhase = 0.2 with rho the
   // spectral radius of the system at psi = 0 (the fastest mode, axial dofs included when the
   // basis has them), at least min_steps_per_rev: the fastest mode's exponent then carries a
@@ -44,7 +58,17 @@ struct FloquetOptions {
   // depend on it).
   int threads = 1;
   LiouvilleCheck liouville = LiouvilleCheck::refine;
+  // Called during the integration of the monodromy, about every 1 % of it: (steps done, in all).
+  std::function<void(int, int)> integration_progress;
 };
+
+// Magnus steps per rev: at least kMagnusMinSteps, and 8 per coefficient sample (its A(psi) holds
+// harmonics up to S / 2: 16 steps per period of the highest). The step is checked by halving: the
+// real parts of the exponents at N and N / 2 steps, mode by mode, agree within kMagnusStepRelative
+// of the largest |Re s| plus kMagnusStepAbsolute per rev, or the steps double (up to 4 times).
+// The error being fourth order, what is left at N is about a fifteenth of that change.
+inline constexpr int kMagnusMinSteps = 256;
+inline constexpr double kMagnusStepRelative = 1e-3, kMagnusStepAbsolute = 1e-6;
 
 // The Liouville check passes when |exponent_sum - mean_trace| <= kLiouvilleRelative x (the sum of
 // |Re s| over all exponents, or |mean trace| if larger) + kLiouvilleAbsolute (per rev). At the
@@ -87,6 +111,9 @@ struct FloquetResult {
   Eigen::MatrixXcd averaged_vectors;         // and eigenvectors (columns, unit 2-norm): an exponent's mode
                                              // shape for following it across a parameter sweep
   int steps_per_rev = 0;
+  std::string integrator = "rk4";            // "rk4" or "magnus"
+  // Magnus: the largest change of a mode's Re s from N / 2 to N steps, per rev (NaN for RK4)
+  double step_change = std::numeric_limits<double>::quiet_NaN();
   int evaluations = 0;                       // ModalBlade::evaluate calls (with derivatives)
   int coefficient_samples = 0;               // as in the options
   bool stable() const;

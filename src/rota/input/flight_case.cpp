@@ -97,6 +97,10 @@ FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool 
   if (s.floquet_steps > kMaxFloquetSteps)
     f.fail("floquet_steps", fmt::format("is {}; at most {} RK4 steps per rev allowed (0: automatic)", s.floquet_steps,
                                         kMaxFloquetSteps));
+  const std::string integrator = f.string("floquet_integrator");
+  s.floquet_integrator = integrator == "rk4"      ? flight::MonodromyIntegrator::rk4
+                         : integrator == "magnus" ? flight::MonodromyIntegrator::magnus
+                                                  : flight::MonodromyIntegrator::automatic;
   s.floquet_samples = f.integer("floquet_samples");
   if (s.floquet_samples > 0 && s.floquet_samples < 3) f.fail("floquet_samples", "must be 0 or at least 3");
   if (s.floquet_samples > kMaxFloquetSamples)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rota/flight/flight.hpp"
+#include "rota/flight/floquet.hpp"
 #include "rota/flight/forward_flight.hpp"
 #include "rota/input/schema.hpp"
 
@@ -16,6 +17,7 @@ struct FlightSpecs {
   flight::ForwardFlightOptions solution;
   int floquet_steps = 0;                         // steps per rev of the monodromy (0: automatic)
   int floquet_samples = 24;                      // linearization azimuths (0: every RK4 node)
+  flight::MonodromyIntegrator floquet_integrator = flight::MonodromyIntegrator::automatic;
 };
 
 // A `flight` map (its schema "flight") read into the condition.

@@ -137,6 +137,7 @@ OptimizationSpec read_optimization(const Case& c, const std::string& text, const
   s.flight = spec.flight.solution;
   s.floquet.steps_per_rev = spec.flight.floquet_steps;
   s.floquet.coefficient_samples = spec.flight.floquet_samples;
+  s.floquet.integrator = spec.flight.floquet_integrator;
   s.modes = spec.modes;
   s.hover = spec.aero.hover;
   s.stability = spec.aero.stability;

@@ -565,8 +565,13 @@ std::vector<ObjectSchema> build() {
                 opt("max_iterations", T::integer, 30, C::at_least_one, "Newton iterations of the coupled trim"),
                 opt("continuation", T::boolean, true, C::none,
                     "when the direct solution fails, step the advance ratio up from hover"),
+                one_of(opt("floquet_integrator", T::string, "automatic", C::one_of,
+                           "integrator of the Floquet monodromy: `rk4`, `magnus` (fourth-order exponential, "
+                           "for bases with modes far above the rotor's) or `automatic` (RK4 unless its rule "
+                           "asks more than 20000 steps per rev)"),
+                       {"automatic", "rk4", "magnus"}),
                 opt("floquet_steps", T::integer, 0, C::non_negative,
-                    "RK4 steps per rev of the Floquet monodromy, at most 100000; 0: automatic"),
+                    "steps per rev of the Floquet monodromy, at most 100000; 0: automatic"),
                 opt("floquet_samples", T::integer, 24, C::non_negative,
                     "azimuths where the blade is linearized for Floquet, A(psi) interpolated between "
                     "them (trigonometric), at most 10000; 0: at every RK4 node (slow, the reference)")},

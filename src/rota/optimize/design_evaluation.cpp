@@ -202,6 +202,7 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
         sc.extras = flight_extras(*r, harmonic_, floquet ? &fo : nullptr, p.ks_rho, &fl);
         if (floquet) {
           sc.floquet_steps = fl.steps_per_rev;
+          sc.floquet_magnus = fl.integrator == "magnus";
           sc.least_damped_real = fl.exponents.front().s.real();
           sc.least_damped_label = fl.exponents.front().label;
         }
@@ -211,7 +212,8 @@ DesignReport DesignEvaluator::analyse(const Eigen::VectorXd& x, bool gradient) c
       const flight::ForwardFlightResult& r = *sc.flight;
       const Eigen::VectorXd& e = sc.extras;
       flight::FloquetOptions fo = p.settings.floquet;
-      fo.steps_per_rev = sc.floquet_steps;  // the neighbours on the design's RK4 grid: a smooth difference
+      fo.steps_per_rev = sc.floquet_steps;  // the neighbours on the design's grid: a smooth difference
+      fo.integrator = sc.floquet_magnus ? flight::MonodromyIntegrator::magnus : flight::MonodromyIntegrator::rk4;
       fo.liouville = flight::LiouvilleCheck::report;  // (the design's own grid passed the check)
       ConditionResult cr;
       cr.weight = fp.weight;

@@ -99,6 +99,7 @@ class DesignEvaluator {
     std::shared_ptr<const flight::ForwardFlightResult> flight;
     Eigen::VectorXd extras;  // the hub-load harmonic and the Floquet envelope (flight_extras)
     int floquet_steps = 0;
+    bool floquet_magnus = false;  // the integrator the design's Floquet took (the neighbours take it too)
     double least_damped_real = 0.0;
     std::string least_damped_label;
   };

@@ -119,8 +119,10 @@ input::Json flight_result_json(const flight::ForwardFlightResult& r, const fligh
                             {"liouville_tolerance", fl->liouville_tolerance},
                             {"liouville_passed", fl->liouville_passed},
                             {"steps_per_rev", fl->steps_per_rev},
+                            {"integrator", fl->integrator},
                             {"stable", fl->stable()}};
     if (fl->requested_steps_per_rev > 0) out["floquet_check"]["requested_steps_per_rev"] = fl->requested_steps_per_rev;
+    if (fl->integrator == "magnus") out["floquet_check"]["step_change"] = fl->step_change;
   }
   return out;
 }

@@ -116,6 +116,8 @@ void print_sensitivities(const flight::FlightSensitivity& s) {
   for (std::size_t j = 0; j < s.parameters.size(); ++j) {
     const flight::ParameterSensitivity& p = s.parameters[j];
     std::cout << fmt::format("p{}: {} = {:g} (step {:.3g}, {:.2f} s)\n", j + 1, p.name, p.value, p.step, p.seconds);
+    if (p.difference != "central")
+      std::cout << fmt::format("    {} difference (second order, one-sided): {}\n", p.difference, p.difference_reason);
   }
 }
 

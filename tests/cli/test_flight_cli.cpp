@@ -157,3 +157,23 @@ TEST_F(FlightCli, TrimNotReachedExitsWith3) {
 }
 
 }  // namespace
+
+// mu = 1 cannot be trimmed (the propulsive trim's collective climbs past 30 deg by mu = 0.6): the
+// direct solution stalls twice, then the continuation in mu steps up from hover. Each of its
+// steps runs on a basis built about its own advance ratio's rigid-blade reference (on mu = 1's
+// basis throughout, its first step at mu = 0.05 stalled for 30 iterations, where a direct solve at
+// 0.05 converges in 6); it gets as far as the trim goes and the error names the advance ratio
+// asked for first, then how far the continuation got and where it stopped.
+TEST_F(FlightCli, AnUntrimmableAdvanceRatioSaysHowFarTheContinuationGot) {
+  const Output o = rota("trim " + write("mu1.yaml", replace(kFlight, "advance_ratio: 0.25", "advance_ratio: 1.0")));
+  EXPECT_EQ(o.code, 3) << o.err;
+  const std::string& e = o.err;
+  EXPECT_NE(e.find("error: forward flight at mu = 1.000: no trim."), std::string::npos) << e;
+  EXPECT_NE(e.find("the continuation in mu from hover reached mu = 0.600"), std::string::npos) << e;
+  EXPECT_NE(e.find("then failed at mu = 0.650"), std::string::npos) << e;
+  int first_step = 0;
+  for (std::size_t at = e.find("mu 0.050  iteration"); at != std::string::npos; at = e.find("mu 0.050  iteration", at + 1))
+    ++first_step;
+  EXPECT_GE(first_step, 2);
+  EXPECT_LE(first_step, 9);  // iterations 0..8
+}

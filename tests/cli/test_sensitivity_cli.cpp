@@ -1,6 +1,7 @@
 // `rota trim --sensitivity`: the derivatives in the JSON document, sensitivities.csv and the
 // table; several parameters, a tied list; a path that is not in the case is an input error at
-// its line and column (exit code 2) before anything is solved.
+// its line and column (exit code 2) before anything is solved; a parameter at a bound of the
+// schema is differenced one-sided.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -62,6 +63,37 @@ TEST_F(SensitivityCli, APathNotInTheCaseIsAnInputErrorAtItsLine) {
   EXPECT_NE(r.err.find("EI_flop"), std::string::npos) << r.err;
   const Output m = rota("trim --sensitivity flight.weight_coefficient --sensitivity-method secant " + write("m.yaml", kWeighed));
   EXPECT_EQ(m.code, 2) << m.err;
+}
+
+// A parameter at a bound of the schema (a flat-plate area of 0: >= 0) has no central difference;
+// the second-order one-sided one takes its place, and the result says so and why (the case's own
+// message for the value that left the domain). Checked against the central difference a little
+// inside the domain (at 5e-4, five steps in): the derivatives of the controls, smooth in the
+// parameter, agree within 1e-3 (seen 2e-4 on the soft-in-plane baseline).
+TEST_F(SensitivityCli, AParameterAtABoundIsDifferencedOneSided) {
+  auto run = [&](const std::string& value) {
+    const std::string c = write("fp" + value + ".yaml", replace(kFlight, "  trim: propulsive\n",
+                                                                "  flat_plate_area_ratio: " + value + "\n  trim: propulsive\n"));
+    const Output o = rota("trim --sensitivity flight.flat_plate_area_ratio " + c + " --json");
+    EXPECT_EQ(o.code, 0) << o.err;
+    return nlohmann::json::parse(o.out)["sensitivities"]["parameters"][0];
+  };
+  const auto at0 = run("0"), inside = run("0.0005");
+  EXPECT_EQ(at0["difference"], "forward");
+  EXPECT_NE(at0["difference_reason"].get<std::string>().find("must be a non-negative number"), std::string::npos)
+      << at0["difference_reason"];
+  EXPECT_EQ(inside["difference"], "central");
+  EXPECT_FALSE(inside.contains("difference_reason"));
+  for (const char* k : {"collective", "shaft_angle"}) {
+    const double a = at0["derivatives"][k].get<double>(), b = inside["derivatives"][k].get<double>();
+    EXPECT_NEAR(a, b, 1e-3 * std::abs(b)) << k;
+  }
+  const std::string c = write("t.yaml", replace(kFlight, "  trim: propulsive\n", "  flat_plate_area_ratio: 0\n  trim: propulsive\n"));
+  const Output t = rota("trim --sensitivity flight.flat_plate_area_ratio " + c);
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("forward difference (second order, one-sided): flight.flat_plate_area_ratio - 0.0001 is outside"),
+            std::string::npos)
+      << t.out;
 }
 
 }  // namespace

@@ -3,58 +3,33 @@
 // a fixed-seed Latin hypercube over Lambda_h, Lambda_v in [-90, 90] deg, the tip sweep in
 // [0, 40] deg and the tip anhedral in [-20, 20] deg. Every design must trim, or stop with a
 // message naming a physical reason (a static divergence, a trim that cannot be reached); at least
-// 95 % must trim. The outcomes (and their times, measured apart) are tabled in docs/validation.md.
+// 95 % must trim. The outcomes (and their times, bench/bench_design_space.cpp) are tabled in
+// docs/validation.md.
 // Seen: 39 trimmed; (43.0, -84.9, 0.55, 12.7) is at the edge of a static aeroelastic divergence
 // (its hover reference's tangent stiffness has omega^2 = -0.0012 Omega^2 where Newton stops; the
 // design rounded to two decimals trims).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <iomanip>
 #include <cstdio>
-#include <random>
+#include <iomanip>
 #include <string>
-#include <vector>
 
 #include "rota/core/error.hpp"
 #include "rota/flight/forward_flight.hpp"
+#include "../design_space.hpp"
 #include "../optimization/optimization_support.hpp"
 
 using namespace rota;
 
-namespace {
-
-// Each column a random permutation of the 40 strata, each point uniform in its stratum.
-std::vector<Eigen::Vector4d> latin_hypercube(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Eigen::Vector4d lo(-90, -90, 0, -20), hi(90, 90, 40, 20);
-  std::vector<Eigen::Vector4d> x(static_cast<std::size_t>(n));
-  for (int j = 0; j < 4; ++j) {
-    std::vector<int> perm(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) perm[std::size_t(i)] = i;
-    std::shuffle(perm.begin(), perm.end(), rng);
-    for (int i = 0; i < n; ++i) x[std::size_t(i)](j) = lo(j) + (hi(j) - lo(j)) * (perm[std::size_t(i)] + u(rng)) / n;
-  }
-  return x;
-}
-
-}  // namespace
 
 TEST(DesignSpaceTrim, FortyDesignsOfTheTwoCellBladeTrimOrSayWhy) {
   const std::string file = std::string(ROTA_EXAMPLES) + "/forward_flight/composite_two_cell_baseline.yaml";
   const std::string text = test::read_text(file);
-  std::vector<optimize::DesignVariable> vars = {
-      {"lambda_h", "sections.spar.walls.top.*.angle,-sections.spar.walls.bottom.*.angle", -90, 90, 0, 18},
-      {"lambda_v", "sections.spar.walls.right.1.angle,-sections.spar.walls.left.1.angle,sections.spar.webs.0.plies.*.angle",
-       -90, 90, 0, 18},
-      {"sweep", "blade.tip.sweep_deg", 0, 40, 0, 4},
-      {"anhedral", "blade.tip.anhedral_deg", -20, 20, 0, 4}};
-  const optimize::DesignBuilder build = input::design_builder(text, file, vars);
+  const optimize::DesignBuilder build = input::design_builder(text, file, test::design_space_variables());
   const input::Case c = input::parse_case(text, file);
   const flight::ForwardFlightOptions fo = input::required_blade(c).flight.solution;
   int trimmed = 0, explained = 0;
-  for (const Eigen::Vector4d& x : latin_hypercube(40, 20261219)) {
+  for (const Eigen::Vector4d& x : test::design_space_latin_hypercube(40)) {
     std::string outcome = "trimmed";
     try {
       const flight::DesignPoint d = build(x);

@@ -93,21 +93,31 @@ class DirectSensitivity {
     lu_.compute(eq_.jacobian(Y_, base.controls, s, true));
   }
 
-  // d (flight outputs, extra outputs) / dp; const and on blades of its own: parameters may be
-  // differentiated on several threads at once.
-  StackedOutputs derivative(const DesignParameter& p, double h) const {
-    const DesignPoint dp = p.at(p.value + h), dm = p.at(p.value - h);
-    const auto bp = blade_for(dp), bm = blade_for(dm);
-    const CoupledEquations ep(*bp, dp.flight, hb_), em(*bm, dm.flight, hb_);
+  // d (flight outputs, extra outputs) / dp by the stencil (offsets k_i h, weights w_i / h); const
+  // and on blades of its own: parameters may be differentiated on several threads at once.
+  StackedOutputs derivative(const DesignParameter& p, double h, const DifferenceStencil& st) const {
+    std::vector<DesignPoint> d;
+    std::vector<std::shared_ptr<ModalBlade>> b;
+    std::vector<CoupledEquations> e;
+    for (double k : st.offsets) d.push_back(p.at(p.value + k * h));
+    for (const DesignPoint& di : d) b.push_back(blade_for(di));
+    for (std::size_t i = 0; i < d.size(); ++i) e.emplace_back(*b[i], d[i].flight, hb_);
     const Controls& u = base_.controls;
-    const Eigen::VectorXd dF = (ep.residual(ep.evaluate(Y_, u, false)) - em.residual(em.evaluate(Y_, u, false))) / (2 * h);
+    Eigen::VectorXd dF = Eigen::VectorXd::Zero(Y_.size() + eq_.trim_size());
+    for (std::size_t i = 0; i < d.size(); ++i) dF += st.weights[i] / h * e[i].residual(e[i].evaluate(Y_, u, false));
     const Eigen::VectorXd dx = -lu_.solve(dF);
     // the total derivative of the outputs along the tangent (p, x(p))
     const int N = hb_.size();
     const Eigen::VectorXd t = eq_.trim_vector(u), dt = dx.tail(eq_.trim_size());
-    const StackedOutputs op = outputs_at(bp, ep, base_, Y_ + h * dx.head(N), ep.with_trim(u, t + h * dt), extra_);
-    const StackedOutputs om = outputs_at(bm, em, base_, Y_ - h * dx.head(N), em.with_trim(u, t - h * dt), extra_);
-    return {(op.flight - om.flight) / (2 * h), (op.extra - om.extra) / (2 * h)};
+    StackedOutputs out;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double s = st.offsets[i] * h;
+      const StackedOutputs o = outputs_at(b[i], e[i], base_, Y_ + s * dx.head(N), e[i].with_trim(u, t + s * dt), extra_);
+      if (i == 0) out = {Eigen::VectorXd::Zero(o.flight.size()), Eigen::VectorXd::Zero(o.extra.size())};
+      out.flight += st.weights[i] / h * o.flight;
+      out.extra += st.weights[i] / h * o.extra;
+    }
+    return out;
   }
 
  private:
@@ -125,19 +135,10 @@ class DirectSensitivity {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
-// The baseline's response on another basis: each harmonic's physical deflection (the mean's
-// about the new reference state) fitted by least squares.
+// The baseline's response on another basis, stacked for the balance.
 Eigen::VectorXd response_on(const ModalBasis& to, const ForwardFlightResult& base, const HarmonicBalance& hb) {
-  const ModalBasis& from = base.blade->basis();
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(to.shapes);
-  const Eigen::MatrixXd& c = base.response.coefficients;  // coordinates x (2 N_h + 1)
   FourierSeries s = base.response;
-  s.coefficients.resize(to.size(), c.cols());
-  for (int k = 0; k < c.cols(); ++k) {
-    Eigen::VectorXd q = from.shapes * c.col(k);
-    if (k == 0) q += from.q_ref - to.q_ref;
-    s.coefficients.col(k) = qr.solve(q);
-  }
+  s.coefficients = coefficients_on_basis(base.blade->basis(), to, base.response.coefficients);
   return hb.stacked(s);
 }
 
@@ -171,6 +172,33 @@ StackedOutputs resolved_outputs(const DesignPoint& d, const ForwardFlightResult&
 }
 
 }  // namespace
+
+DifferenceStencil difference_stencil(const DesignParameter& p, double h) {
+  // whether p.value + k h is a design at all: the case's own checks decide (InputError)
+  auto inside = [&](double k, std::string& why) {
+    try {
+      (void)p.at(p.value + k * h);
+      return true;
+    } catch (const InputError& e) {
+      why = e.what();
+      return false;
+    }
+  };
+  std::string up, down, far;
+  const bool has_up = inside(1.0, up), has_down = inside(-1.0, down);
+  if (has_up && has_down) return {"central", "", {1.0, -1.0}, {0.5, -0.5}};
+  // second-order one-sided: f'(x) = (-3 f(x) + 4 f(x + h) - f(x + 2 h)) / 2h
+  if (has_up && inside(2.0, far))
+    return {"forward", fmt::format("{} - {:g} is outside the case's domain: {}", p.name, h, down), {0.0, 1.0, 2.0},
+            {-1.5, 2.0, -0.5}};
+  if (has_down && inside(-2.0, far))
+    return {"backward", fmt::format("{} + {:g} is outside the case's domain: {}", p.name, h, up), {0.0, -1.0, -2.0},
+            {1.5, -2.0, 0.5}};
+  throw std::invalid_argument(fmt::format(
+      "sensitivity to {}: no difference fits in the case's domain at {:g} with the step {:g} (value + step{}; "
+      "value - step{})",
+      p.name, p.value, h, has_up ? ": inside, + 2 step: " + far : ": " + up, has_down ? ": inside, - 2 step: " + far : ": " + down));
+}
 
 double difference_step(const DesignParameter& p) {
   if (p.step > 0.0) return p.step;
@@ -257,16 +285,23 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
     ParameterSensitivity& ps = out.parameters[j];
     ps.name = p.name, ps.value = p.value;
     StackedOutputs d;
+    ps.step = (direct ? 1.0 : o.resolve_step_factor) * difference_step(p);
+    const DifferenceStencil st = difference_stencil(p, ps.step);
+    ps.difference = st.kind, ps.difference_reason = st.reason;
     if (direct) {
-      ps.step = difference_step(p);
-      d = direct->derivative(p, ps.step);
+      d = direct->derivative(p, ps.step, st);
     } else {
-      ps.step = o.resolve_step_factor * difference_step(p);
-      numerics::Convergence cp, cm;
-      const StackedOutputs fp = resolved_outputs(p.at(p.value + ps.step), base, o, cp);
-      const StackedOutputs fm = resolved_outputs(p.at(p.value - ps.step), base, o, cm);
-      ps.convergence = cp.residual / std::max(cp.tolerance, 1e-300) >= cm.residual / std::max(cm.tolerance, 1e-300) ? cp : cm;
-      d = {(fp.flight - fm.flight) / (2 * ps.step), (fp.extra - fm.extra) / (2 * ps.step)};
+      for (std::size_t i = 0; i < st.offsets.size(); ++i) {
+        numerics::Convergence ci;
+        const StackedOutputs f = resolved_outputs(p.at(p.value + st.offsets[i] * ps.step), base, o, ci);
+        // the re-solve that is further from its tolerance
+        if (!ps.convergence || ci.residual / std::max(ci.tolerance, 1e-300) >=
+                                   ps.convergence->residual / std::max(ps.convergence->tolerance, 1e-300))
+          ps.convergence = ci;
+        if (i == 0) d = {Eigen::VectorXd::Zero(f.flight.size()), Eigen::VectorXd::Zero(f.extra.size())};
+        d.flight += st.weights[i] / ps.step * f.flight;
+        d.extra += st.weights[i] / ps.step * f.extra;
+      }
     }
     ps.derivative = FlightOutputs::from_vector(d.flight);
     ps.extra = d.extra;
@@ -275,8 +310,8 @@ FlightSensitivity flight_sensitivities(const ForwardFlightResult& base, const st
   parallel_for(int(params.size()), o.threads, [&](int j) { differentiate(std::size_t(j)); });
   if (o.progress)
     for (const ParameterSensitivity& ps : out.parameters)
-      o.progress(fmt::format("  sensitivity to {} ({}, step {:.3g}): d collective {:.4e} deg, d objective {:.4e}; {:.2f} s",
-                             ps.name, sensitivity_method_name(o.method), ps.step,
+      o.progress(fmt::format("  sensitivity to {} ({}, {} difference, step {:.3g}): d collective {:.4e} deg, d objective {:.4e}; {:.2f} s",
+                             ps.name, sensitivity_method_name(o.method), ps.difference, ps.step,
                              ps.derivative.controls.collective / kDeg, ps.derivative.objective, ps.seconds));
   out.seconds = seconds_since(t0);
   return out;

@@ -45,6 +45,17 @@ struct DesignParameter {
 constexpr double kRelativeStep = 1e-4;
 double difference_step(const DesignParameter& p);
 
+// The finite-difference stencil of a parameter: central where p +- h are both designs of the
+// case, else the second-order one-sided one on the side that is (a value at a bound of the
+// schema, e.g. a drag coefficient of 0); the derivative is sum_i weights_i f(p + offsets_i h) / h.
+// Throws std::invalid_argument when neither side fits.
+struct DifferenceStencil {
+  std::string kind;    // "central", "forward" or "backward"
+  std::string reason;  // one-sided: the perturbation that left the domain, and the case's message
+  std::vector<double> offsets, weights;
+};
+DifferenceStencil difference_stencil(const DesignParameter& p, double h);
+
 // The outputs differentiated (and their values at the baseline).
 struct FlightOutputs {
   Controls controls;         // rad (inflow ratio)
@@ -98,6 +109,8 @@ struct ParameterSensitivity {
   FlightOutputs derivative;  // d output / d parameter, per unit of the parameter
   Eigen::VectorXd extra;     // d extra_outputs / d parameter (empty without extra_outputs)
   double seconds = 0.0;      // wall time of this parameter
+  std::string difference = "central";  // DifferenceStencil::kind
+  std::string difference_reason;       // why one-sided
   // finite-difference methods: the re-solve of the two that is further from its tolerance
   std::optional<numerics::Convergence> convergence;
 };

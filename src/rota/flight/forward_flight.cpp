@@ -504,19 +504,49 @@ ForwardFlightResult solve_forward_flight(const beam::StructuralCase& c, const Fl
   }
   if (!failures.empty()) {
     if (o.progress) o.progress("  stepping mu up from hover");
-    // continuation: from a low advance ratio up, each step starting from the last solution
+    // Continuation: from a low advance ratio up, each step from the last solution, on a basis of
+    // its own: built about that step's rigid-blade reference (as a direct solve at that advance
+    // ratio would be), the last solution projected onto it; the last step is on the requested
+    // advance ratio's basis, so the result is the one a direct solve would have found. (On the
+    // requested one's basis throughout, a step at mu = 0.05 of a chain to mu = 1 starts from a
+    // reference at mu = 1's collective, -13 deg off, and stalls where a direct mu = 0.05 solve
+    // converges in 6 iterations.)
     const int steps = int(std::ceil(fc.advance_ratio / 0.05));
     Y.setZero();
     FlightCondition f = fc;
-    f.advance_ratio = fc.advance_ratio / steps;
-    u = rigid_trim(f, ref.rigid);
     ForwardFlightOptions step = o;
     step.stall_iterations = 0;  // nothing to fall back on
-    step.trim_trust = attempts.back().trim_trust;  // the first step is from rest
+    std::shared_ptr<ModalBlade> previous;
+    double reached = 0.0, reached_collective = 0.0;
     for (int k = 1; k <= steps; ++k) {
       f.advance_ratio = fc.advance_ratio * k / steps;
-      sol = solve_coupled(blade, f, hb, Y, u, step);
+      const FlightReference rk = k < steps ? flight_reference(c, f) : ref;
+      std::shared_ptr<ModalBlade> bk = k < steps ? reference_blade(c, rk, o.basis) : out.blade;
+      if (k == 1) u = rk.rigid_start;
+      // the first step is from rest (the trim in a trust region); the intermediate ones only start
+      // the next, so they stop at kContinuationTolerance; the last is solved to the tolerance asked
+      step.trim_trust = k == 1 ? attempts.back().trim_trust : 0.0;
+      step.tolerance = k < steps ? std::max(o.tolerance, kContinuationTolerance) : o.tolerance;
+      if (previous) {
+        FourierSeries s = hb.series(Y);
+        s.coefficients = coefficients_on_basis(previous->basis(), bk->basis(), s.coefficients);
+        Y = hb.stacked(s);
+      }
+      try {
+        sol = solve_coupled(*bk, f, hb, Y, u, step);
+      } catch (const ConvergenceError& err) {
+        throw ConvergenceError(fmt::format(
+            "forward flight at mu = {:.3f}: no trim. The direct solution failed twice (whole Newton steps, then "
+            "the trim in a trust region), and the continuation in mu from hover {}, then failed at mu = {:.3f} "
+            "(step {} of {}): {}",
+            fc.advance_ratio,
+            k == 1 ? std::string("could not start")
+                   : fmt::format("reached mu = {:.3f} at {:.1f} deg of collective", reached, reached_collective / kDeg),
+            f.advance_ratio, k, steps, err.what()));
+      }
+      reached = f.advance_ratio, reached_collective = u.collective;
       out.continuation_steps = k;
+      previous = std::move(bk);
     }
   }
   record_solution(out, sol);

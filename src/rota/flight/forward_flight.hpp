@@ -22,6 +22,8 @@ namespace rota::flight {
 
 constexpr int kDirectStallIterations = 6;
 constexpr double kTrimTrust = 0.05;
+// The continuation's intermediate steps (each only the start of the next) stop at this |f|.
+constexpr double kContinuationTolerance = 1e-6;
 
 struct ForwardFlightOptions {
   ModalBasisOptions basis;  // 8 modes by default

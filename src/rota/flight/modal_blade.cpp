@@ -109,4 +109,15 @@ ModalEvaluation ModalBlade::evaluate(const Controls& u, double mu, double psi, c
   return out;
 }
 
+Eigen::MatrixXd coefficients_on_basis(const ModalBasis& from, const ModalBasis& to, const Eigen::MatrixXd& c) {
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(to.shapes);
+  Eigen::MatrixXd out(to.shapes.cols(), c.cols());
+  for (Eigen::Index k = 0; k < c.cols(); ++k) {
+    Eigen::VectorXd q = from.shapes * c.col(k);
+    if (k == 0) q += from.q_ref - to.q_ref;
+    out.col(k) = qr.solve(q);
+  }
+  return out;
+}
+
 }  // namespace rota::flight

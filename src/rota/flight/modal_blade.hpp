@@ -37,6 +37,12 @@ struct ModalBasis {
 // Throws ConvergenceError when the modes cannot be computed.
 ModalBasis build_modal_basis(const beam::BladeModel& model, const Eigen::VectorXd& q_ref, const ModalBasisOptions& o);
 
+// Coefficients of a response on basis `from` (columns: the mean, then the harmonics' cosines and
+// sines, each a vector of from's coordinates) re-expressed on basis `to`: each column's physical
+// shape (the mean's about to's reference state) fitted by least squares on to's shapes. For a
+// start on another basis: a neighbouring design's, the next step of a continuation.
+Eigen::MatrixXd coefficients_on_basis(const ModalBasis& from, const ModalBasis& to, const Eigen::MatrixXd& c);
+
 // The modal blade at one azimuth.
 struct ModalEvaluation {
   Eigen::VectorXd f;                 // modal equations (nondimensional)

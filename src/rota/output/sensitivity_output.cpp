@@ -32,9 +32,11 @@ input::Json sensitivity_json(const flight::FlightSensitivity& s) {
     input::Json pj = {{"name", p.name},
                {"value", p.value},
                {"step", p.step},
+               {"difference", p.difference},
                {"seconds", p.seconds},
                {"derivatives", named(p.derivative)}};
     if (p.convergence) pj["convergence"] = convergence_json(*p.convergence);
+    if (!p.difference_reason.empty()) pj["difference_reason"] = p.difference_reason;
     params.push_back(pj);
   }
   return {{"method", flight::sensitivity_method_name(s.method)},

@@ -6,7 +6,9 @@
 #include <optional>
 #include <iostream>
 
+#include "rota/beam/blade_model.hpp"
 #include "cmd_common.hpp"
+#include "progress.hpp"
 #include "sweep_analyses.hpp"
 #include "rota/hover/hover_analysis.hpp"
 #include "rota/input/json_text.hpp"
@@ -108,7 +110,11 @@ int run_hover(const BladeOptions& o) {
 
   spdlog::info("hover: aeroelastic equilibrium and {} stability", run.spec.aero.stability.method ==
                                                                         hover::StabilityMethod::full ? "full" : "modal");
-  const hover::HoverAnalysis h = located_hover_analysis(run, run.spec.aero.hover, run.spec.aero.stability);
+  const int dofs = beam::BladeModel(run.structure).dofs();
+  note_model_size(dofs);
+  hover::HoverOptions ho = run.spec.aero.hover;
+  ho.progress = run_lines(dofs);
+  const hover::HoverAnalysis h = located_hover_analysis(run, ho, run.spec.aero.stability);
 
   if (h.equilibrium.max_angle_of_attack_deg > aero::kStallWarningDeg)
     spdlog::warn("the angle of attack reaches {:.1f} deg along the span: the linear lift has no stall, so "

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "progress.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
@@ -42,6 +43,7 @@ int run_modes(const BladeOptions& o) {
   BladeRun run = read_blade_run(o.case_file);
   std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
   resolve(run);
+  note_model_size(beam::BladeModel(run.structure).dofs());
 
   structure::ModesOptions options = run.spec.modes;
   if (o.count) options.count = *o.count;

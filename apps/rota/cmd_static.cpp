@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmd_common.hpp"
+#include "progress.hpp"
 #include "rota/beam/blade_model.hpp"
 #include "rota/input/json_text.hpp"
 #include "rota/output/blade_output.hpp"
@@ -49,7 +50,10 @@ int run_static(const BladeOptions& o) {
 
   const beam::BladeModel model(run.structure);
   spdlog::info("static equilibrium: {} degrees of freedom", model.dofs());
-  const structure::StaticResult r = structure::solve_static(model);  // ConvergenceError: exit 3
+  note_model_size(model.dofs());
+  structure::StaticOptions so;
+  so.progress = run_lines(model.dofs());
+  const structure::StaticResult r = structure::solve_static(model, so);  // ConvergenceError: exit 3
 
   const input::Json doc = result_document("static", run, seconds_since(t0), output::static_result_json(r));
   output::require_finite(doc);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "rota/beam/blade_model.hpp"
 #include "cmd_common.hpp"
 #include "progress.hpp"
 #include "sweep_analyses.hpp"
@@ -131,6 +132,7 @@ int run_flight(const FlightOptions& o, bool floquet) {
   for (const std::string& spec : o.sensitivities) params.push_back(case_parameter(run, spec));
   std::optional<output::OutputSet> out = open_outputs(o.out_dir);  // checked before anything is computed
   run.structure = input::aeroelastic_case(run.c, run.spec);
+  note_model_size(beam::BladeModel(run.structure).dofs());
 
   flight::ForwardFlightOptions fo = run.spec.flight.solution;
   fo.progress = [](const std::string& line) { spdlog::info("{}", line); };

@@ -56,6 +56,23 @@ std::function<void(int, int)> progress_reporter(const std::string& what) {
   };
 }
 
+std::function<void(const std::string&)> run_lines(int dofs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool large = dofs >= kLargeModelDofs;
+  return [t0, large](const std::string& line) {
+    if (large || std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= 1.0)
+      spdlog::info("{}", line);
+  };
+}
+
+void note_model_size(int dofs) {
+  // the tangents are assembled dense (n x n doubles each); above ~2000 dofs that dominates
+  if (dofs < kLargeModelDofs) return;
+  spdlog::info("the blade has {} degrees of freedom: each tangent (K, C, M) is a dense {} x {} matrix of {:.0f} MB, "
+               "so each Newton iteration takes about a second or more (500 elements: 1-3 s on the machine of docs/performance.md)",
+               dofs, dofs, dofs, 8.0 * double(dofs) * double(dofs) / 1e6);
+}
+
 QuietLogs::QuietLogs() : level_(int(spdlog::default_logger()->level())) {
   spdlog::default_logger()->set_level(spdlog::level::warn);
 }

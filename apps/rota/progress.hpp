@@ -11,6 +11,16 @@ namespace rota::app {
 // copy of the default logger, so that it keeps reporting while QuietLogs holds the others back.
 std::function<void(int done, int total)> progress_reporter(const std::string& what);
 
+// A progress(line) callback for the iteration and phase lines of a solve of a blade of `dofs`
+// dofs, through the default logger: every line for a large blade (kLargeModelDofs or more: seconds
+// per Newton iteration), else only from its first second on (a quick run stays quiet).
+std::function<void(const std::string& line)> run_lines(int dofs);
+
+// A note before a solve of a large blade (dense tangents of kLargeModelDofs or more): its size and
+// what it costs.
+inline constexpr int kLargeModelDofs = 2000;
+void note_model_size(int dofs);
+
 // While alive, the default logger shows warnings and errors only: the info lines of every point
 // of a parallel run would bury the progress and break the bar.
 class QuietLogs {

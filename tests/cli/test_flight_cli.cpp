@@ -29,6 +29,9 @@ TEST_F(FlightCli, FloquetGivesTrimHubLoadsTipResponseAndExponents) {
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["command"], "floquet");
+  // the integration of the monodromy reports its progress too (a large basis takes minutes there)
+  EXPECT_NE(o.err.find("info: monodromy "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(" (100 %)"), std::string::npos) << o.err;
   for (const char* k : {"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg", "shaft_angle_deg", "inflow"})
     EXPECT_TRUE(j["trim"].contains(k)) << k;
   // trimmed to the default weight coefficient

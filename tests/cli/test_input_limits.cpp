@@ -191,3 +191,46 @@ TEST_F(InputLimits, MemoryThatRunsOutIsReportedInTheProgramsWords) {
 }
 
 }  // namespace
+
+// Allowed-looking values that would run for minutes are refused at their key, with the limit the
+// schema documents: a million blades (the balance samples a multiple of the blade count) and a
+// structural damping of 1e6 (a fraction of critical, at most 1; the likely slip is a percentage).
+namespace {
+class RunawayRuns : public CliTest {
+ protected:
+  RunawayRuns() : CliTest("runaway_runs") {}
+};
+}  // namespace
+
+TEST_F(RunawayRuns, BladeCountAndStructuralDampingHaveUpperLimits) {
+  const std::string blades = replace(kFlight, "rotor: {blades: 4,", "rotor: {blades: 1000000,");
+  const Output b = rota("trim " + write("blades.yaml", blades));
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("blades.yaml:3:"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("rotor.blades: is 1000000; at most 64 allowed"), std::string::npos) << b.err;
+  const std::string damped = replace(kFlight, "solution: {modes: 5, harmonics: 4}",
+                                     "solution: {modes: 5, harmonics: 4, structural_damping: 1e6}");
+  const Output f = rota("floquet " + write("damped.yaml", damped));
+  EXPECT_EQ(f.code, 2) << f.err;
+  EXPECT_NE(f.err.find("solution.structural_damping: is 1000000; at most 1"), std::string::npos) << f.err;
+  const Output h = rota("hover " + write("modal.yaml", replace(kHover, "stability: {method: modal, modes: 6}",
+                                                               "stability: {method: modal, modes: 6, structural_damping: 2}")));
+  EXPECT_EQ(h.code, 2) << h.err;
+  EXPECT_NE(h.err.find("stability.structural_damping: is 2; at most 1"), std::string::npos) << h.err;
+}
+
+// A fine mesh (170 elements, 2043 dofs: the tuning, equilibrium and modal stability take ~15 s) is
+// announced with its size and what it costs, each phase is named as it starts and its Newton
+// iterations are logged (a quick run stays quiet: the small hover case logs none of it).
+TEST_F(RunawayRuns, AFineMeshSaysWhatItCostsAndReportsItsIterations) {
+  const Output h = rota("hover " + write("fine.yaml", replace(kHover, "elements: 6", "elements: 170")));
+  ASSERT_EQ(h.code, 0) << h.err;
+  EXPECT_NE(h.err.find("degrees of freedom: each tangent (K, C, M) is a dense"), std::string::npos) << h.err;
+  for (const char* line : {"blade: tuning the uniform blade's stiffnesses", "static equilibrium: iteration 1,",
+                           "coupled equilibrium: iteration 1,", "the modal stability about it (2043 dofs)"})
+    EXPECT_NE(h.err.find(line), std::string::npos) << line << " in " << h.err;
+  const Output q = rota("hover " + write("quick.yaml", kHover));
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_EQ(q.err.find("equilibrium: iteration"), std::string::npos) << q.err;
+  EXPECT_EQ(q.err.find("degrees of freedom: each tangent"), std::string::npos) << q.err;
+}

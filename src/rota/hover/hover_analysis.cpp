@@ -1,5 +1,7 @@
 #include "rota/hover/hover_analysis.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <thread>
 
@@ -12,6 +14,11 @@ HoverAnalysis hover_analysis(const beam::StructuralCase& c, const HoverOptions& 
                              const StabilityOptions& stability) {
   HoverAnalysis a;
   a.equilibrium = solve_hover(c, hover);
+  if (hover.progress)
+    hover.progress(fmt::format("  equilibrium in {} iterations; the {} stability about it ({} dofs)",
+                               a.equilibrium.equilibrium.iterations,
+                               stability.method == StabilityMethod::full ? "full-system" : "modal",
+                               a.equilibrium.model->dofs()));
   a.stability = aeroelastic_stability(*a.equilibrium.model, a.equilibrium.equilibrium.q, stability);
   return a;
 }

@@ -185,6 +185,7 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
   // (a few Newton steps instead of the climb from the undeformed blade)
   structure::StaticOptions so = o.static_options;
   if (warm) so.start = o.start->q;
+  if (!so.progress) so.progress = o.progress;
   structure::StaticResult first = structure::solve_static(model, so);
   Eigen::VectorXd q = first.q;
   const int n = model.dofs(), m = u.extra();
@@ -234,6 +235,9 @@ HoverResult solve_from(const beam::StructuralCase& c, const HoverOptions& option
           "or more iterations",
           it, rnorm / force_scale, g_lam, g_th, test.summary()));
     stalled = false;
+    if (o.progress)
+      o.progress(fmt::format("  coupled equilibrium: iteration {}, |R| / load scale {:.2e}, inflow {:.5f}, collective {:.3f} deg",
+                             it, rnorm / force_scale, lam, theta));
     const double m0 = merit(rnorm, g_lam, g_th);
     if (!have_jacobian || m0 > 1e-2 * merit_before) {
       J = jacobian(c, model, q, lam, theta, u, sigma);

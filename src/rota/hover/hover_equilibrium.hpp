@@ -2,7 +2,9 @@
 // Hover (docs/theory-hover.md §4-5, step 1): the nonlinear aeroelastic static equilibrium of the blade with
 // its airloads in the same residual, the uniform inflow from momentum theory solved together
 // with it, and optionally the collective as a further unknown trimmed to a thrust coefficient.
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rota/hover/rotor_parameters.hpp"
@@ -32,10 +34,12 @@ struct HoverOptions {
   InflowModel inflow = InflowModel::momentum;
   double prescribed_inflow = 0.0;        // lambda, for InflowModel::prescribed
   // the first solve at the starting inflow and collective: loose, the coupled Newton finishes it
-  structure::StaticOptions static_options{60, 1e-3, 64, {}};
+  structure::StaticOptions static_options{60, 1e-3, 64, {}, {}};
   int max_iterations = 40;               // coupled Newton iterations
   double tolerance = 1e-9;               // |R| relative to the load scale; C_T to 1e-12
   std::optional<HoverStart> start;       // none: from the undeformed blade, through the static pre-solve
+  // Called after each Newton iteration (the static pre-solve's too) with a line for a log.
+  std::function<void(const std::string&)> progress;
 };
 
 struct HoverResult {

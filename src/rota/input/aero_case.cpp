@@ -79,6 +79,9 @@ hover::StabilityOptions read_stability(const Fields& f) {
   s.axial_modes = f.integer("axial_modes");
   if (s.axial_modes > 20) f.fail("axial_modes", fmt::format("is {}; at most 20 allowed", s.axial_modes));
   s.structural_damping = f.number("structural_damping");
+  if (s.structural_damping > kMaxStructuralDamping)
+    f.fail("structural_damping", fmt::format("is {}; at most {} (critical damping; it is a fraction, not a percentage)",
+                                             s.structural_damping, kMaxStructuralDamping));
   const std::string solver = f.string("solver");
   s.solver = solver == "dense"     ? hover::EigenSolver::dense
              : solver == "arnoldi" ? hover::EigenSolver::arnoldi

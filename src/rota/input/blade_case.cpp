@@ -134,6 +134,8 @@ Matrix6 read_mass_matrix(const Fields& st) {
 beam::RotorInput read_rotor(const Fields& f) {
   beam::RotorInput r;
   r.blades = f.integer("blades");
+  // the balance samples a multiple of the blade count, the hub loads sum the blades
+  if (r.blades > kMaxBlades) f.fail("blades", fmt::format("is {}; at most {} allowed", r.blades, kMaxBlades));
   r.radius = f.number("radius");
   r.rpm = f.number("rpm");
   r.precone_deg = f.number("precone_deg");
@@ -458,7 +460,15 @@ beam::StructuralCase structural_case(const Case& c, const BladeSpec& spec) {
     // a sweep of a number the tuning does not read (a collective, an advance ratio) finds it here
     bool cached = false;
     beam::StructuralCase tuned = tuned_blades().get(
-        tuning_key(out, *spec.uniform), [&] { return structure::tune_uniform_blade(out, *spec.uniform); }, &cached);
+        tuning_key(out, *spec.uniform),
+        [&] {
+          // a few rotating eigenproblems of the whole blade: seconds on a fine mesh
+          if (out.blade.elements >= 100)
+            spdlog::info("blade: tuning the uniform blade's stiffnesses to its target frequencies ({} elements)",
+                         out.blade.elements);
+          return structure::tune_uniform_blade(out, *spec.uniform);
+        },
+        &cached);
     if (cached) spdlog::debug("blade: uniform blade tuned before, unchanged");
     return tuned;
   }

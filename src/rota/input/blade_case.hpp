@@ -45,7 +45,7 @@ struct BladeSpec {
 // (Hodges and Ormiston, NASA TN D-8192, 1976: k_m / R = 0.025).
 constexpr double kDefaultRadiusOfGyration = 0.025;
 // Limits that keep the (dense) structural matrices of a run within reason.
-constexpr int kMaxBladeElements = 500, kMaxTipElements = 100, kMaxModes = 200;
+constexpr int kMaxBladeElements = 500, kMaxTipElements = 100, kMaxModes = 200, kMaxBlades = 64;
 
 // The blade of the case, or nothing when the case has no `blade`. parse_case() calls it, so a
 // loaded Case has a valid blade part; throws InputError otherwise.

@@ -77,6 +77,9 @@ FlightSpecs read_flight_specs(const Fields& root, const std::string& file, bool 
   if (o.basis.axial_modes > 20) f.fail("axial_modes", fmt::format("is {}; at most 20 allowed", o.basis.axial_modes));
   o.basis.axial_dofs = f.string("axial") == "dofs";
   o.basis.structural_damping = f.number("structural_damping");
+  if (o.basis.structural_damping > kMaxStructuralDamping)
+    f.fail("structural_damping", fmt::format("is {}; at most {} (critical damping; it is a fraction, not a percentage)",
+                                             o.basis.structural_damping, kMaxStructuralDamping));
   o.harmonics = f.integer("harmonics");
   if (o.harmonics > 24) f.fail("harmonics", fmt::format("is {}; at most 24 allowed", o.harmonics));
   o.azimuths = f.integer("azimuths");

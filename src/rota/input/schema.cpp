@@ -297,7 +297,7 @@ std::vector<ObjectSchema> build() {
   s.push_back(
       {"rotor", "Key `rotor` of the case: the rotor the blade turns with.",
        {opt("blades", T::integer, 4, C::at_least_one,
-            "number of blades (recorded; the analyses are of one blade)"),
+            "number of blades, at most 64 (the analyses are of one blade; forward flight sums the blades' root loads)"),
         req("radius", T::number, C::positive,
             "R: hub centre to the blade tip, along the blade axis (the straight part and the tip, unrolled) [L]"),
         req("rpm", T::number, C::non_negative, "rotor speed [rev/min]"),
@@ -505,7 +505,7 @@ std::vector<ObjectSchema> build() {
                 opt("axial_modes", T::integer, 0, C::non_negative,
                     "modal: axial modes added to the basis (\"axial mode used\")"),
                 opt("structural_damping", T::number, 0.0, C::non_negative,
-                    "modal: viscous structural damping of every mode, fraction of critical"),
+                    "modal: viscous structural damping of every mode, fraction of critical, at most 1"),
                 one_of(opt("solver", T::string, "automatic", C::one_of,
                            "full: `dense` (every eigenvalue), `arnoldi` (the lowest, by shift-invert "
                            "Arnoldi) or `automatic` (Arnoldi above 60 dynamic dofs)"),
@@ -561,7 +561,7 @@ std::vector<ObjectSchema> build() {
                        {"dofs", "modes"}),
                 opt("axial_modes", T::integer, 0, C::non_negative, "axial modes added to the basis"),
                 opt("structural_damping", T::number, 0.0, C::non_negative,
-                    "viscous structural damping of every mode, fraction of critical"),
+                    "viscous structural damping of every mode, fraction of critical, at most 1"),
                 opt("max_iterations", T::integer, 30, C::at_least_one, "Newton iterations of the coupled trim"),
                 opt("continuation", T::boolean, true, C::none,
                     "when the direct solution fails, step the advance ratio up from hover"),

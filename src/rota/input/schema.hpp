@@ -16,6 +16,10 @@
 
 namespace rota::input {
 
+// A viscous structural damping above critical (1) is no structural damping: a typo for a
+// percentage (stability.structural_damping, solution.structural_damping).
+inline constexpr double kMaxStructuralDamping = 1.0;
+
 using Json = nlohmann::ordered_json;  // keeps keys in file / schema order
 
 enum class FieldType { number, integer, string, boolean, list, map, vec2 };

@@ -118,6 +118,8 @@ StepOutcome newton(const beam::BladeModel& model, Eigen::VectorXd& q, double for
     }
     ++out.iterations;
     history.push_back(norm);
+    if (o.progress)
+      o.progress(fmt::format("  static equilibrium: iteration {}, |R| / load scale {:.2e}", out.iterations, norm / force_scale));
     if (exact && accepted && step < kCutBelow && may_split && !rotating) {
       out.too_far = true;
       return out;

@@ -2,6 +2,8 @@
 // Nonlinear static equilibrium of the rotating blade under centrifugal and applied loads:
 // Newton with a backtracking line search, and load stepping when a full step fails.
 #include <Eigen/Dense>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "rota/beam/blade_model.hpp"
@@ -16,6 +18,8 @@ struct StaticOptions {
   // A start (a neighbouring equilibrium, for continuation): Newton from it at the full load; when
   // that fails, from the undeformed blade with load steps. Empty: from the undeformed blade.
   Eigen::VectorXd start;
+  // Called after each Newton iteration with a line for a log (a long solve of a large mesh).
+  std::function<void(const std::string&)> progress;
 };
 
 struct StaticResult {

@@ -185,3 +185,29 @@ TEST_F(SweepCli, BadValuesExit2) {
 }
 
 }  // namespace
+
+namespace {
+// The points' numbers of a sweep's JSON document (its timings left out).
+json without_times(json j) {
+  j.erase("wall_time_s");
+  for (auto& p : j["points"]) p.erase("seconds");
+  return j;
+}
+}  // namespace
+
+// A sweep of a case whose stations are cross sections gives the same numbers bit for bit on one
+// thread and on two, run after run: each point's spar is analysed again (a ply angle), two of them
+// at once on two threads. (They differed at 1e-12 while concurrent METIS orderings shared its
+// random-number state; tests/unit/test_section_threads.cpp.)
+TEST_F(SweepCli, ASweepWithCrossSectionsIsTheSameOnAnyThreadCount) {
+  const std::string c = quoted(example("hover/composite_single_cell_hover.yaml"));
+  const std::string args = " --param 'sections.spar.walls.top.*.angle' --values 0:30:4 --analysis modes --json";
+  const Output one = rota("sweep " + c + args + " --threads 1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const json reference = without_times(json::parse(one.out));
+  for (int run = 0; run < 2; ++run) {
+    const Output two = rota("sweep " + c + args + " --threads 2");
+    ASSERT_EQ(two.code, 0) << two.err;
+    EXPECT_EQ(without_times(json::parse(two.out)), reference) << "run " << run;
+  }
+}

@@ -2,7 +2,14 @@
 
 #include <cholmod.h>
 
+#include <mutex>
+
 namespace rota::section {
+
+std::mutex& metis_lock() {
+  static std::mutex m;
+  return m;
+}
 
 std::vector<int> node_blocked_ordering(const NodeGraph& graph) {
   const int nodes = graph.nodes();
@@ -22,7 +29,11 @@ std::vector<int> node_blocked_ordering(const NodeGraph& graph) {
   cholmod_common common;
   cholmod_start(&common);
   std::vector<int> node_perm(nodes);
-  const bool ok = cholmod_metis(&A, nullptr, 0, 1, node_perm.data(), &common);
+  bool ok = false;
+  {
+    const std::lock_guard<std::mutex> lock(metis_lock());
+    ok = cholmod_metis(&A, nullptr, 0, 1, node_perm.data(), &common);
+  }
   cholmod_finish(&common);
   if (!ok) return {};
   std::vector<int> dof_perm(3 * size_t(nodes));

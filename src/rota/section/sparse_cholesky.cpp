@@ -8,6 +8,7 @@
 
 #include "rota/core/resource_error.hpp"
 #include "rota/numerics/blas_lock.hpp"
+#include "rota/section/dof_ordering.hpp"
 #include "rota/numerics/blas_threads.hpp"
 
 namespace rota::section {
@@ -75,7 +76,12 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, const std::
     common_.nmethods = 1;
     common_.method[0].ordering = CHOLMOD_GIVEN;
   }
-  factor_ = cholmod_analyze_p(&a, order.empty() ? nullptr : const_cast<int*>(order.data()), nullptr, 0, &common_);
+  {
+    // without a given ordering CHOLMOD may try METIS (section/dof_ordering.hpp: metis_lock)
+    std::unique_lock<std::mutex> lock(metis_lock(), std::defer_lock);
+    if (order.empty()) lock.lock();
+    factor_ = cholmod_analyze_p(&a, order.empty() ? nullptr : const_cast<int*>(order.data()), nullptr, 0, &common_);
+  }
   out_of_memory_ = common_.status == CHOLMOD_OUT_OF_MEMORY || common_.status == CHOLMOD_TOO_LARGE;
   if (!factor_) return;
   {

@@ -177,6 +177,8 @@ int run_flight(const FlightOptions& o, bool floquet) {
     fopt.threads = o.threads;
     spdlog::info("Floquet stability about the periodic response");
     fl = flight::floquet_stability(*r.blade, r.controls, r.condition.advance_ratio, r.response, fopt);
+    if (!fl->integrator_fallback.empty())
+      spdlog::warn("Floquet: the Magnus integrator failed ({}); RK4 took over", fl->integrator_fallback);
     if (fl->requested_steps_per_rev > 0)
       spdlog::warn("Floquet: {} RK4 steps per rev fail the Liouville check; refined to {}", fl->requested_steps_per_rev,
                    fl->steps_per_rev);

@@ -180,3 +180,16 @@ TEST_F(FlightCli, AnUntrimmableAdvanceRatioSaysHowFarTheContinuationGot) {
   EXPECT_GE(first_step, 2);
   EXPECT_LE(first_step, 9);  // iterations 0..8
 }
+
+// The Magnus integrator asked for on a basis it cannot integrate (60 modes of a 10-element blade:
+// fast mesh modes whose periodic coefficients vary too much over its step) stops with exit 3 and
+// says so, never a non-finite verdict; chosen automatically, RK4 would take over (not run here:
+// RK4 needs 5e5 steps per rev on this basis, minutes).
+TEST_F(FlightCli, AMagnusMonodromyThatOverflowsIsReportedNotReturned) {
+  const std::string c = write("m60.yaml", replace(replace(kFlight, "elements: 5", "elements: 10"),
+                                                  "solution: {modes: 5, harmonics: 4}",
+                                                  "solution: {modes: 60, harmonics: 4, floquet_integrator: magnus}"));
+  const Output o = rota("floquet " + c);
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_NE(o.err.find("the Magnus monodromy overflows at step"), std::string::npos) << o.err;
+}

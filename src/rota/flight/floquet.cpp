@@ -274,6 +274,9 @@ Eigen::MatrixXd magnus_monodromy(int N, const Eigen::MatrixXd& start, System&& s
     const Eigen::MatrixXd S1 = transformed(A1), S2 = transformed(A2);
     const Eigen::MatrixXd first = (h * (a1 * S1 + a2 * S2)).exp(), second = (h * (a2 * S1 + a1 * S2)).exp();
     Phi = second * (first * Phi);
+    if (!Phi.allFinite())
+      throw ConvergenceError(fmt::format("floquet: the Magnus monodromy overflows at step {} of {}: the periodic "
+                                         "coefficients of the fast modes vary too much over its step", k + 1, N));
     if (progress && ((k + 1) % every == 0 || k + 1 == N)) progress(k + 1, N);
   }
   // back to x: P Phi P^-1
@@ -474,7 +477,17 @@ FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
   const bool magnus = o.integrator == MonodromyIntegrator::magnus ||
                       (o.integrator == MonodromyIntegrator::automatic && o.steps_per_rev <= 0 &&
                        automatic > kMagnusAboveRk4Steps);
-  if (magnus) return magnus_stability(blade, u, mu, y, o, A_start, A, evaluations);
+  std::string fallback;
+  if (magnus) {
+    if (o.integrator == MonodromyIntegrator::magnus) return magnus_stability(blade, u, mu, y, o, A_start, A, evaluations);
+    // chosen automatically: where it fails (a basis whose fast modes' coefficients vary strongly
+    // over its step, e.g. 60 modes of a 10-element blade), RK4 as before
+    try {
+      return magnus_stability(blade, u, mu, y, o, A_start, A, evaluations);
+    } catch (const ConvergenceError& e) {
+      fallback = e.what();
+    }
+  }
   for (int N = requested;; N *= 2) {
     Eigen::MatrixXd Phi, sum, averaged;
     if (!A) {
@@ -504,6 +517,7 @@ FloquetResult floquet_stability(ModalBlade& blade, const Controls& u, double mu,
     out.evaluations = evaluations;
     out.coefficient_samples = o.coefficient_samples;
     if (N != requested) out.requested_steps_per_rev = requested;
+    out.integrator_fallback = fallback;
     if (out.liouville_passed || o.liouville == LiouvilleCheck::report) return out;
     const int limit = 4 * std::max(automatic, requested);
     if (o.liouville == LiouvilleCheck::refuse || 2 * N > limit)

@@ -33,7 +33,7 @@ enum class LiouvilleCheck {
 // fourth-order Magnus integrator, exp(Omega_k) per step, is exact on a constant A and keeps the
 // fast modes' oscillation whatever h: its step follows the periodic coefficients only.
 enum class MonodromyIntegrator {
-  automatic,  // RK4 unless its automatic rule asks more than kMagnusAboveRk4Steps
+  automatic,  // RK4 unless its automatic rule asks more than kMagnusAboveRk4Steps (then RK4 where Magnus fails)
   rk4,
   magnus,
 };
@@ -112,6 +112,7 @@ struct FloquetResult {
                                              // shape for following it across a parameter sweep
   int steps_per_rev = 0;
   std::string integrator = "rk4";            // "rk4" or "magnus"
+  std::string integrator_fallback;           // why RK4 ran where the automatic choice was Magnus
   // Magnus: the largest change of a mode's Re s from N / 2 to N steps, per rev (NaN for RK4)
   double step_change = std::numeric_limits<double>::quiet_NaN();
   int evaluations = 0;                       // ModalBlade::evaluate calls (with derivatives)

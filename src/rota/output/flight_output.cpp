@@ -123,6 +123,7 @@ input::Json flight_result_json(const flight::ForwardFlightResult& r, const fligh
                             {"stable", fl->stable()}};
     if (fl->requested_steps_per_rev > 0) out["floquet_check"]["requested_steps_per_rev"] = fl->requested_steps_per_rev;
     if (fl->integrator == "magnus") out["floquet_check"]["step_change"] = fl->step_change;
+    if (!fl->integrator_fallback.empty()) out["floquet_check"]["integrator_fallback"] = fl->integrator_fallback;
   }
   return out;
 }

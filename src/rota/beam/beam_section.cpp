@@ -61,7 +61,8 @@ BeamSection from_engineering(const EngineeringProperties& p) {
   s.I_etazeta = p.mass * me * mz;
   s.warping_stiffness = p.warping_stiffness;
   s.warping_shear = p.warping_stiffness > 0 ? p.GJ : 0.0;
-  s.trapeze_radius2 = p.EA > 0 ? (p.EI_flap + p.EI_lag) / p.EA : 0.0;
+  // given (engineering decks: k_A / k_m), or the section's own when EA and EI are of one modulus
+  s.trapeze_radius2 = p.k_A > 0 ? p.k_A * p.k_A : p.EA > 0 ? (p.EI_flap + p.EI_lag) / p.EA : 0.0;
   return s;
 }
 

@@ -40,6 +40,9 @@ struct EngineeringProperties {
   Eigen::Vector2d mass_centre{0, 0};     // (eta, zeta) of the mass centre from the elastic axis
   Eigen::Vector2d tension_centre{0, 0};  // (eta, zeta) of the tension centre from the elastic axis
   double warping_stiffness = 0;     // E Gamma (0: no restrained-warping stiffness)
+  // Tension-torsion radius: the modulus-weighted polar radius of gyration about the tension
+  // centre, int E r^2 dA = EA k_A^2 (the T k_A^2 torsion stiffening). 0: (EI_flap + EI_lag) / EA.
+  double k_A = 0;
 };
 BeamSection from_engineering(const EngineeringProperties& p);
 

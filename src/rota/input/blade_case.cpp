@@ -229,6 +229,7 @@ beam::EngineeringProperties read_properties(const Fields& p) {
   e.mass_centre = p.vec2("mass_centre");
   e.tension_centre = p.vec2("tension_centre");
   e.warping_stiffness = p.number("warping_stiffness");
+  e.k_A = p.number("k_A");
   if (const std::string why = mass_problem(e.EA, e.mass); !why.empty()) p.fail("mass", why);
   return e;
 }
@@ -342,6 +343,7 @@ structure::UniformTarget read_uniform(const Fields& u, const Fields& rotor_field
   t.radius_of_gyration = u.has("radius_of_gyration") ? u.number("radius_of_gyration")
                                                      : kDefaultRadiusOfGyration * rotor.radius;
   t.axial_to_flap = u.number("axial_to_flap");
+  t.k_A = u.number("k_A");
   return t;
 }
 
@@ -436,7 +438,7 @@ std::string tuning_key(const beam::StructuralCase& c, const structure::UniformTa
       put(s, b.options.continuous_tip_warping);
   put_vector(s, c.loads.tip_force), put_vector(s, c.loads.tip_moment), put_vector(s, c.loads.distributed_force);
   put(s, t.flap_per_rev), put(s, t.lag_per_rev), put(s, t.torsion_per_rev), put(s, t.mass_per_length),
-      put(s, t.radius_of_gyration), put(s, t.axial_to_flap);
+      put(s, t.radius_of_gyration), put(s, t.axial_to_flap), put(s, t.k_A);
   return sha256_hex(s);
 }
 

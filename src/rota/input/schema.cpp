@@ -392,7 +392,10 @@ std::vector<ObjectSchema> build() {
         opt("tension_centre", T::vec2, Json::array({0.0, 0.0}), C::none,
             "tension centre [eta, zeta] from the elastic axis [L]"),
         opt("warping_stiffness", T::number, 0.0, C::non_negative,
-            "restrained-warping stiffness E Gamma [F L^4]; 0: none")},
+            "restrained-warping stiffness E Gamma [F L^4]; 0: none"),
+        opt("k_A", T::number, 0.0, C::non_negative,
+            "tension-torsion radius: the modulus-weighted polar radius of gyration about the tension centre, "
+            "int E r^2 dA = EA k_A^2 (torsion stiffened by T k_A^2) [L]; 0: (EI_flap + EI_lag) / EA")},
        ""});
   s.push_back({"tip", "Key `tip` of the blade: the outer part of the blade, straight, swept and drooped "
                "relative to the rest.",
@@ -427,7 +430,11 @@ std::vector<ObjectSchema> build() {
         derived("radius_of_gyration", T::number, "= 0.025 rotor.radius", C::positive,
                 "polar mass radius of gyration k_m (torsional inertia mass k_m^2) [L]"),
         opt("axial_to_flap", T::number, 0.0, C::non_negative,
-            "EA / EI_flap [1/L^2]; 0: chosen by ROTA so that the axial mode is far above")},
+            "EA / EI_flap [1/L^2]; 0: chosen by ROTA so that the axial mode is far above"),
+        opt("k_A", T::number, 0.0, C::non_negative,
+            "tension-torsion radius k_A (as in the section properties) [L]; GJ is tuned with the T k_A^2 "
+            "it adds; 0: (EI_flap + EI_lag) / EA, small with the default EA (the decks of Hodges and "
+            "Ormiston give k_A / k_m)")},
        "Needs rotor.rpm > 0. The default radius of gyration, k_m = 0.025 R, is the value of the "
        "uniform-blade studies of Hodges and Ormiston (NASA TN D-8192, 1976)."});
   s.push_back({"model options", "Key `options` of the blade: choices of the beam model.",

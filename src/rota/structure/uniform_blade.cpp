@@ -26,6 +26,7 @@ beam::StructuralCase with_stiffness(const beam::StructuralCase& c, const Uniform
   // the polar radius of gyration split equally between the two axes (a thin blade: chordwise)
   p.k_m1 = 0.0;
   p.k_m2 = t.radius_of_gyration;
+  p.k_A = t.k_A;  // GJ is then tuned with the T k_A^2 it adds
   beam::StructuralCase u = c;
   const beam::BeamSection sec = beam::from_engineering(p);
   u.blade.stations = {{c.rotor.root_offset, sec, "uniform"}, {c.rotor.radius, sec, "uniform"}};

@@ -15,6 +15,7 @@ struct UniformTarget {
   double mass_per_length = 0;
   double radius_of_gyration = 0;  // polar mass radius of gyration k_m (torsional inertia m k_m^2)
   double axial_to_flap = 0;       // EA / EI_flap ratio (0: 1e4 / R^2 ... chosen so the axial mode is far)
+  double k_A = 0;                 // tension-torsion radius (beam::EngineeringProperties::k_A; 0: (EI_flap + EI_lag) / EA)
 };
 
 // The case's blade replaced by one uniform section (stations at root and tip) whose EI_flap,

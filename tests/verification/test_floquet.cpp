@@ -43,6 +43,18 @@ Eigen::MatrixXd first_order(flight::ModalBlade& b, const flight::Controls& u, do
   return A;
 }
 
+// mu = 0, a constant collective and a constant response (not an equilibrium): the elastic blade
+// on 6 modes, linearized to a constant-coefficient system.
+struct HoverLinearization {
+  flight::ModalBlade blade = test::modes_only_blade(test::elastic_blade(), 6);
+  flight::Controls u;
+  flight::FourierSeries y{6, 2};
+  HoverLinearization() {
+    u.collective = 6.0 * kDeg, u.inflow = 0.04;
+    y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
+  }
+};
+
 }  // namespace
 
 // mu = 0, constant collective and a constant response (not an equilibrium: a linearization about
@@ -61,12 +73,10 @@ Eigen::MatrixXd first_order(flight::ModalBlade& b, const flight::Controls& u, do
 //  - the averaged system is A itself, and the labels are those of the dominant basis coordinate,
 //    each basis label once.
 TEST(FloquetConstantCoefficients, HoverExponentsAreTheModalEigenvalues) {
-  const beam::StructuralCase c = test::elastic_blade();
-  flight::ModalBlade blade = test::modes_only_blade(c, 6);
-  flight::Controls u;
-  u.collective = 6.0 * kDeg, u.inflow = 0.04;
-  flight::FourierSeries y(6, 2);
-  y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
+  HoverLinearization h;
+  flight::ModalBlade& blade = h.blade;
+  const flight::Controls& u = h.u;
+  const flight::FourierSeries& y = h.y;
   const Eigen::MatrixXd A = first_order(blade, u, 0.0, 0.0, y);
   const numerics::NonsymmetricEigen exact = numerics::nonsymmetric_eigen(A);
 
@@ -307,11 +317,10 @@ TEST(FloquetErrors, NonFiniteResponseThrows) {
 TEST(FloquetMagnus, ExactOnConstantCoefficientsAndFourthOrderInForwardFlight) {
   const beam::StructuralCase c = test::elastic_blade();
   {
-    flight::ModalBlade blade = test::modes_only_blade(c, 6);
-    flight::Controls u;
-    u.collective = 6.0 * kDeg, u.inflow = 0.04;
-    flight::FourierSeries y(6, 2);
-    y.coefficients.col(0) << 0.02, -0.01, 0.005, 0.001, -0.002, 0.0005;
+    HoverLinearization h;
+    flight::ModalBlade& blade = h.blade;
+    const flight::Controls& u = h.u;
+    const flight::FourierSeries& y = h.y;
     const numerics::NonsymmetricEigen exact = numerics::nonsymmetric_eigen(first_order(blade, u, 0.0, 0.0, y));
     flight::FloquetOptions o;
     o.integrator = flight::MonodromyIntegrator::magnus;

@@ -94,7 +94,7 @@ TEST(TensionTorsion, UniformBladeIsTunedWithItsRadius) {
   };
   const beam::StructuralCase plain = tuned(""), with = tuned(", k_A: 0.125");  // k_A = k_m (0.025 R)
   const beam::BeamSection &sp = plain.blade.stations.front().section, &sw = with.blade.stations.front().section;
-  EXPECT_NEAR(sw.trapeze_radius2, 0.125 * 0.125, 1e-15);
+  EXPECT_NEAR(sw.trapeze_radius2, 0.125 * 0.125, 1e-10 * 0.125 * 0.125);  // stored as given
   EXPECT_LT(sp.trapeze_radius2, 1e-2 * sw.trapeze_radius2);  // the default's is tiny (artificial EA)
   const double gj_plain = sp.stiffness(3, 3), gj_with = sw.stiffness(3, 3);
   // the root tension m Omega^2 (R^2 - e^2) / 2 times k_A^2 bounds the GJ it replaces

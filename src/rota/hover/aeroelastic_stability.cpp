@@ -174,7 +174,8 @@ struct Spectrum {
 // Why inverted: dgeev's error is eps |B| absolute, so the low modes (large theta) come out to
 // eps relative and the highest to eps |s| / |s_min|, where on A itself the low modes carry
 // eps |A| ~ eps |s_max|^2 absolute: a near-rigid blade (stiffness 1e8 m Omega^2 R^4, lag at 4e4
-// per rev) had its flap frequency off by 4 % in the direct form, 1e-10 in this one. sigma = 0
+// per rev) had its flap frequency off by 4 % in the direct form, 1.4e-4 in this one (the rest is
+// the linearization's own round-off). sigma = 0
 // when K is regular, else a small positive shift (a hinged blade's zero eigenvalue). B is formed
 // through the n x n pencil P(sigma) = K + sigma C + sigma^2 M: rows 1..n are -P^-1 [C + sigma M, M],
 // rows n+1..2n are [I, 0] + sigma (rows 1..n); its eigenvectors are A's.
